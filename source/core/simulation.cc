@@ -2,6 +2,8 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
+
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/core/json_writer.h>
 #include <valvefsi/core/simulation.h>
@@ -242,6 +244,16 @@ namespace valvefsi
         components.push_back(it->second.create(*context));
         components.back()->parse_parameters(prm);
       }
+    std::stable_sort(components.begin(),
+                     components.end(),
+                     [](const auto &a, const auto &b) {
+                       return a->order() < b->order();
+                     });
+    std::vector<Component<dim> *> all;
+    for (auto &c : components)
+      all.push_back(c.get());
+    for (auto &c : components)
+      c->connect(all);
     for (auto &c : components)
       c->setup();
   }
@@ -456,8 +468,11 @@ namespace valvefsi
               (time_params.end_time - time_params.start_time) / dt - 1e-8));
             unsigned int       output_index = 0;
             if (scene.output_format != "none" && scene.output_interval > 0)
-              for (auto &c : components)
-                c->write_output(output_index++, current_time, "");
+              {
+                for (auto &c : components)
+                  c->write_output(output_index, current_time, "");
+                ++output_index;
+              }
             dealii::Timer loop_timer;
             for (unsigned int n = 1; n <= n_steps; ++n)
               {
@@ -474,14 +489,23 @@ namespace valvefsi
                 step.dt     = step.t_new - step.t_old;
                 step.scheme = scheme;
                 step.final  = n == n_steps || n == time_params.max_steps;
-                for (auto &c : components)
-                  c->predict(step);
                 SolveReport  failed;
                 bool         ok     = true;
+                for (auto &c : components)
+                  {
+                    const auto r = c->predict(step);
+                    if (!r.accepted && ok)
+                      {
+                        ok     = false;
+                        failed = r;
+                      }
+                  }
                 unsigned int newton = 0, lin = 0;
                 double       res = 0;
                 for (auto &c : components)
                   {
+                    if (!ok)
+                      break;
                     const auto r = c->solve_step(step);
                     newton += r.nonlinear_iterations;
                     lin += r.linear_iterations;
@@ -508,7 +532,7 @@ namespace valvefsi
                          << current_time << ")" << std::endl;
                     if (scene.output_format != "none")
                       for (auto &c : components)
-                        c->write_output(output_index++,
+                        c->write_output(output_index,
                                         current_time,
                                         "_last_good");
                     break;
@@ -544,8 +568,11 @@ namespace valvefsi
                     ((scene.output_interval > 0 &&
                       n % scene.output_interval == 0) ||
                      step.final))
-                  for (auto &c : components)
-                    c->write_output(output_index++, current_time, "");
+                  {
+                    for (auto &c : components)
+                      c->write_output(output_index, current_time, "");
+                    ++output_index;
+                  }
               }
           }
       }

@@ -54,6 +54,125 @@ namespace valvefsi
                                                    const bool) const
   {}
 
+  template <int dim>
+  bool
+  FluidBoundaryCondition<dim>::follows_mesh() const
+  {
+    return false;
+  }
+
+  template <int dim>
+  bool
+  FluidBoundaryCondition<dim>::zero_tangential_velocity() const
+  {
+    return false;
+  }
+
+  template <int dim>
+  bool
+  FluidBoundaryCondition<dim>::needs_flow_rate() const
+  {
+    return false;
+  }
+
+  template <int dim>
+  void
+  FluidBoundaryCondition<dim>::set_flow_rate(const double)
+  {}
+
+  template <int dim>
+  double
+  FluidBoundaryCondition<dim>::flow_rate_stiffness() const
+  {
+    return 0;
+  }
+
+  template <int dim>
+  double
+  FluidBoundaryCondition<dim>::flow_rate_pressure() const
+  {
+    return 0;
+  }
+
+  template <int dim>
+  void
+  FluidBoundaryCondition<dim>::begin_step(const TimeStepInfo *)
+  {}
+
+  template <int dim>
+  void
+  FluidBoundaryCondition<dim>::end_step()
+  {}
+
+  template <int dim>
+  void
+  FluidBoundaryCondition<dim>::initialize_state(const double)
+  {}
+
+  template <int dim>
+  std::vector<std::pair<std::string, double>>
+  FluidBoundaryCondition<dim>::functionals(const std::string &) const
+  {
+    return {};
+  }
+
+  template <int dim>
+  void
+  FluidBoundaryCondition<dim>::parse_common_parameters(
+    dealii::ParameterHandler       &prm,
+    const BoundaryConditionContext &context)
+  {
+    backflow = prm.get_double("Backflow stabilization");
+    check_input(backflow == 0 || strong_velocity() == nullptr,
+                context.section,
+                "Backflow stabilization",
+                "the velocity of this boundary is imposed strongly, so "
+                "backflow stabilization has no effect; set it to 0 or use "
+                "an outflow type (traction, do-nothing, resistance, rcr).");
+  }
+
+  template <int dim>
+  double
+  FluidBoundaryCondition<dim>::backflow_coefficient() const
+  {
+    return backflow;
+  }
+
+
+
+  template <int dim>
+  void
+  add_backflow_stabilization(const FacePointData<dim> &d,
+                             const double              gamma,
+                             LocalSystem<dim>         &local,
+                             const bool                with_matrix)
+  {
+    const double an = d.a * d.normal;
+    if (an >= 0)
+      return;
+    // residual: - gamma rho (a.n) (w.u) on inflow parts (a.n < 0)
+    const double c = -gamma * d.density * d.JxW;
+    const auto  &N = *d.N;
+    for (unsigned int a = 0; a < local.n_s; ++a)
+      for (unsigned int i = 0; i < dim; ++i)
+        local.res(i, a) += c * an * d.u[i] * N[a];
+    if (!with_matrix)
+      return;
+    // d/du_{n+1}: c cf [(N_b n_j) u_i + (a.n) delta_ij N_b] N_a
+    const double cc = c * d.cf;
+    for (unsigned int a = 0; a < local.n_s; ++a)
+      for (unsigned int b = 0; b < local.n_s; ++b)
+        {
+          const double nn = cc * N[a] * N[b];
+          for (unsigned int i = 0; i < dim; ++i)
+            {
+              for (unsigned int j = 0; j < dim; ++j)
+                local(i, a, j, b) += nn * d.u[i] * d.normal[j];
+              local(i, a, i, b) += nn * an;
+            }
+        }
+  }
+
 
 
   template <int dim>
@@ -198,6 +317,7 @@ namespace valvefsi
                                                      *context.constants,
                                                      context.section,
                                                      "Pressure");
+        tangential_zero = prm.get("Tangential velocity") == "zero";
         const std::string table =
           resolve_path(prm.get("Pressure table"), context.input_directory);
         if (!table.empty())
@@ -220,7 +340,15 @@ namespace valvefsi
       bool
       has_face_terms() const override
       {
-        return !(traction->is_zero() && pressure->is_zero() && series.empty());
+        return !(traction->is_zero() && pressure->is_zero() &&
+                 series.empty()) ||
+               this->needs_flow_rate();
+      }
+
+      bool
+      zero_tangential_velocity() const override
+      {
+        return tangential_zero;
       }
 
       void
@@ -232,7 +360,7 @@ namespace valvefsi
         if (!traction->is_zero())
           for (unsigned int c = 0; c < dim; ++c)
             h[c] = traction->function().value(d.x, c);
-        double p = table_value;
+        double p = table_value + this->flow_rate_pressure();
         if (!pressure->is_zero())
           p += pressure->function().value(d.x);
         h -= p * d.normal;
@@ -246,7 +374,239 @@ namespace valvefsi
       std::unique_ptr<Expression<dim>> traction;
       std::unique_ptr<Expression<dim>> pressure;
       TimeSeries                       series;
-      double                           table_value = 0;
+      double                           table_value     = 0;
+      bool                             tangential_zero = false;
+    };
+
+
+
+    // ----------------------------------------------------------------------
+    // No-slip on a (possibly moving) wall: u = mesh velocity, strongly.
+    // ----------------------------------------------------------------------
+    template <int dim>
+    class NoSlipCondition : public FluidBoundaryCondition<dim>
+    {
+    public:
+      NoSlipCondition()
+        : zero(dim + 1)
+      {}
+
+      void
+      parse_parameters(dealii::ParameterHandler &,
+                       const BoundaryConditionContext &) override
+      {}
+
+      const dealii::Function<dim> *
+      strong_velocity() const override
+      {
+        return &zero;
+      }
+
+      bool
+      follows_mesh() const override
+      {
+        return true;
+      }
+
+    private:
+      dealii::Functions::ZeroFunction<dim> zero;
+    };
+
+
+
+    // ----------------------------------------------------------------------
+    // Resistance outflow: traction -(p0 + R Q) n (Hsu et al. 2015), p0 from
+    // Pressure and Pressure table as for 'traction'.
+    // ----------------------------------------------------------------------
+    template <int dim>
+    class ResistanceCondition : public TractionCondition<dim>
+    {
+    public:
+      void
+      parse_parameters(dealii::ParameterHandler       &prm,
+                       const BoundaryConditionContext &context) override
+      {
+        TractionCondition<dim>::parse_parameters(prm, context);
+        resistance = prm.get_double("Resistance");
+      }
+
+      bool
+      needs_flow_rate() const override
+      {
+        return true;
+      }
+
+      void
+      set_flow_rate(const double q) override
+      {
+        flow_rate = q;
+      }
+
+      double
+      flow_rate_stiffness() const override
+      {
+        return resistance;
+      }
+
+      double
+      flow_rate_pressure() const override
+      {
+        return resistance * flow_rate;
+      }
+
+    private:
+      double resistance = 0;
+      double flow_rate  = 0;
+    };
+
+
+
+    // ----------------------------------------------------------------------
+    // Three-element Windkessel (RCR): P = R_p Q + p_c,
+    // C dp_c/dt = Q - (p_c - p_d) / R_d, integrated with the fluid's
+    // generalized-alpha scheme (the ODE residual at t_{n+alpha_m} /
+    // t_{n+alpha_f} like the fluid's), so the coupled step stays second
+    // order. With x = pdot_{n+1}:
+    //   C pdot_{n+alpha_m} = Q_{n+alpha_f} - (p_{n+alpha_f} - p_d) / R_d,
+    //   p_{n+1} = p_n + dt (pdot_n + gamma (x - pdot_n)),
+    // which is linear in Q: p_{n+alpha_f} = a + b Q.
+    // ----------------------------------------------------------------------
+    template <int dim>
+    class RCRCondition : public FluidBoundaryCondition<dim>
+    {
+    public:
+      void
+      parse_parameters(dealii::ParameterHandler       &prm,
+                       const BoundaryConditionContext &context) override
+      {
+        r_p  = prm.get_double("Proximal resistance");
+        cap  = prm.get_double("Capacitance");
+        r_d  = prm.get_double("Distal resistance");
+        p_d  = prm.get_double("Distal pressure");
+        p_c  = prm.get_double("Initial capacitor pressure");
+        tangential_zero = prm.get("Tangential velocity") == "zero";
+        check_input(cap > 0,
+                    context.section,
+                    "Capacitance",
+                    "the capacitance of an 'rcr' outflow must be positive.");
+        check_input(r_d > 0,
+                    context.section,
+                    "Distal resistance",
+                    "the distal resistance of an 'rcr' outflow must be "
+                    "positive.");
+      }
+
+      bool
+      has_face_terms() const override
+      {
+        return true;
+      }
+
+      bool
+      zero_tangential_velocity() const override
+      {
+        return tangential_zero;
+      }
+
+      bool
+      needs_flow_rate() const override
+      {
+        return true;
+      }
+
+      void
+      initialize_state(const double q) override
+      {
+        flow_rate = q;
+        p_c_rate  = (q - (p_c - p_d) / r_d) / cap;
+      }
+
+      void
+      begin_step(const TimeStepInfo *s) override
+      {
+        step = s == nullptr ? TimeStepInfo() : *s;
+        if (s == nullptr)
+          return;
+        const auto  &g  = step.scheme;
+        const double dt = step.dt;
+        denominator     = cap * g.alpha_m + g.alpha_f * dt * g.gamma / r_d;
+        // x(Q) = (Q - x0_num) / denominator
+        x0_num = (p_c + g.alpha_f * dt * (1.0 - g.gamma) * p_c_rate - p_d) / r_d +
+                 cap * (1.0 - g.alpha_m) * p_c_rate;
+      }
+
+      void
+      set_flow_rate(const double q) override
+      {
+        flow_rate = q;
+      }
+
+      double
+      flow_rate_stiffness() const override
+      {
+        if (step.steady)
+          return r_p + r_d;
+        return r_p +
+               step.scheme.alpha_f * step.dt * step.scheme.gamma / denominator;
+      }
+
+      double
+      flow_rate_pressure() const override
+      {
+        return r_p * flow_rate + capacitor_pressure_at_alpha_f();
+      }
+
+      void
+      end_step() override
+      {
+        if (step.steady)
+          {
+            p_c      = p_d + r_d * flow_rate;
+            p_c_rate = 0;
+            return;
+          }
+        const auto  &g = step.scheme;
+        const double x = (flow_rate - x0_num) / denominator;
+        p_c += step.dt * (p_c_rate + g.gamma * (x - p_c_rate));
+        p_c_rate = x;
+      }
+
+      void
+      assemble_face_point(const FacePointData<dim> &d,
+                          LocalSystem<dim>         &local,
+                          const bool) const override
+      {
+        const double p  = flow_rate_pressure();
+        const auto  &N  = *d.N;
+        for (unsigned int a = 0; a < local.n_s; ++a)
+          for (unsigned int i = 0; i < dim; ++i)
+            local.res(i, a) += N[a] * p * d.normal[i] * d.JxW;
+      }
+
+      std::vector<std::pair<std::string, double>>
+      functionals(const std::string &name) const override
+      {
+        return {{"p_c(" + name + ")", p_c}};
+      }
+
+    private:
+      double
+      capacitor_pressure_at_alpha_f() const
+      {
+        if (step.steady)
+          return p_d + r_d * flow_rate;
+        const auto  &g = step.scheme;
+        const double x = (flow_rate - x0_num) / denominator;
+        return p_c + g.alpha_f * step.dt *
+                       (p_c_rate + g.gamma * (x - p_c_rate));
+      }
+
+      double       r_p = 0, cap = 1, r_d = 1, p_d = 0;
+      double       p_c = 0, p_c_rate = 0; ///< state at t_n
+      double       flow_rate   = 0;
+      double       denominator = 1, x0_num = 0;
+      bool         tangential_zero = false;
+      TimeStepInfo step;
     };
 
 
@@ -417,6 +777,23 @@ namespace valvefsi
               "prescribed traction h = Traction - (Pressure + table) n; the "
               "table is a CSV time series (Pressure table).",
               [] { return std::make_unique<TractionCondition<dim>>(); });
+        r.add("no-slip",
+              "the velocity equals the mesh velocity (zero on a fixed "
+              "wall), imposed strongly at the nodes of the configuration "
+              "at t_{n+1}.",
+              [] { return std::make_unique<NoSlipCondition<dim>>(); });
+        r.add("resistance",
+              "resistance outflow: traction -(p0 + Resistance Q) n with Q "
+              "the flow rate through the boundary, implicit in the Newton "
+              "iteration (exact tangent as a rank-one term); p0 from "
+              "Pressure and Pressure table as for 'traction'.",
+              [] { return std::make_unique<ResistanceCondition<dim>>(); });
+        r.add("rcr",
+              "three-element Windkessel outflow: traction -P n, "
+              "P = R_p Q + p_c, C dp_c/dt = Q - (p_c - p_d)/R_d, integrated "
+              "with the fluid's generalized-alpha scheme and implicit in "
+              "the Newton iteration.",
+              [] { return std::make_unique<RCRCondition<dim>>(); });
         r.add("weak dirichlet",
               "Velocity imposed weakly by Nitsche's method with the "
               "consistency, adjoint-consistency, inflow and penalty terms "
@@ -479,6 +856,42 @@ namespace valvefsi
                       "Repeat the table with period t_last - t_first "
                       "(otherwise hold the end values).");
     prm.declare_entry(
+      "Tangential velocity",
+      "free",
+      Selection("free|zero"),
+      "For 'traction', 'resistance' and 'rcr': 'zero' also sets the "
+      "velocity component tangential to the boundary to zero strongly "
+      "(flat inlets and outlets of fully developed flow), 'free' leaves it "
+      "to the traction.");
+    prm.declare_entry("Resistance",
+                      "0",
+                      Double(0),
+                      "R of 'resistance' (pressure per flow rate, e.g. "
+                      "dyn s/cm^5; the paper: 70).");
+    prm.declare_entry("Proximal resistance",
+                      "0",
+                      Double(0),
+                      "R_p of 'rcr'.");
+    prm.declare_entry("Capacitance", "1", Double(0), "C of 'rcr'.");
+    prm.declare_entry("Distal resistance", "1", Double(0), "R_d of 'rcr'.");
+    prm.declare_entry("Distal pressure",
+                      "0",
+                      Double(),
+                      "p_d of 'rcr' (the pressure the distal resistance "
+                      "drains to).");
+    prm.declare_entry("Initial capacitor pressure",
+                      "0",
+                      Double(),
+                      "p_c at the start time for 'rcr'.");
+    prm.declare_entry(
+      "Backflow stabilization",
+      "0",
+      Double(0),
+      "gamma of the backflow stabilization -gamma rho min((u - uhat).n, 0) u "
+      "added to the traction of this boundary (Bazilevs et al. 2009; "
+      "Esmaily-Moghadam et al. 2011); it acts only where fluid enters. The "
+      "paper uses 0.5 at the inlet and the outlet; 0: none.");
+    prm.declare_entry(
       "Tangential penalty",
       "4*k^2*mu/h",
       Anything(),
@@ -499,6 +912,16 @@ namespace valvefsi
   template class FluidBoundaryCondition<3>;
   template class VelocityFunction<2>;
   template class VelocityFunction<3>;
+  template void
+  add_backflow_stabilization<2>(const FacePointData<2> &,
+                                const double,
+                                LocalSystem<2> &,
+                                const bool);
+  template void
+  add_backflow_stabilization<3>(const FacePointData<3> &,
+                                const double,
+                                LocalSystem<3> &,
+                                const bool);
   template void
   declare_boundary_condition_parameters<2>(dealii::ParameterHandler &);
   template void

@@ -1,4 +1,5 @@
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/fe_values_extractors.h>
 
 #include <valvefsi/fluid/fluid_assembler.h>
 #include <valvefsi/fluid/stabilization.h>
@@ -123,6 +124,8 @@ namespace valvefsi
     const auto        &fe  = dof_handler.get_fe();
     const unsigned int n_s = fe_scalar.n_dofs_per_cell();
     const unsigned int n_q = cell_quadrature.size();
+    const dealii::Mapping<dim> &mapping =
+      options.mapping != nullptr ? *options.mapping : this->mapping;
 
     dealii::FEValues<dim>     fe_values(mapping,
                                     fe_scalar,
@@ -496,8 +499,10 @@ namespace valvefsi
                   options.skip_faces->count(id))
                 continue;
               const auto it = boundary_conditions.find(id);
-              if (it == boundary_conditions.end() ||
-                  !it->second->has_face_terms())
+              if (it == boundary_conditions.end())
+                continue;
+              const double backflow = it->second->backflow_coefficient();
+              if (!it->second->has_face_terms() && backflow == 0)
                 continue;
               fe_face_values.reinit(
                 static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
@@ -541,7 +546,13 @@ namespace valvefsi
                   const Tensor<2, dim> G =
                     element_metric<dim>(fe_face_values.inverse_jacobian(q));
                   data.h_n = 2.0 / std::sqrt(data.normal * (G * data.normal));
-                  it->second->assemble_face_point(data, local, with_matrix);
+                  if (it->second->has_face_terms())
+                    it->second->assemble_face_point(data, local, with_matrix);
+                  if (backflow > 0)
+                    add_backflow_stabilization(data,
+                                               backflow,
+                                               local,
+                                               with_matrix);
                 }
             }
 
@@ -557,6 +568,95 @@ namespace valvefsi
     if (with_matrix)
       matrix->compress(dealii::VectorOperation::add);
     residual.compress(dealii::VectorOperation::add);
+  }
+
+
+
+  template <int dim>
+  void
+  FluidAssembler<dim>::flow_rates(
+    const Fields                                            &fields,
+    const Options                                           &options,
+    const dealii::AffineConstraints<double>                 &constraints,
+    const bool                                               with_derivative,
+    std::map<const FluidBoundaryCondition<dim> *, FlowRate> &result) const
+  {
+    std::map<dealii::types::boundary_id, const FluidBoundaryCondition<dim> *>
+      coupled;
+    for (const auto &b : boundary_conditions)
+      if (b.second->needs_flow_rate())
+        coupled[b.first] = b.second;
+    if (coupled.empty())
+      return;
+    const dealii::Mapping<dim> &mapping =
+      options.mapping != nullptr ? *options.mapping : this->mapping;
+    const auto &owned = dof_handler.locally_owned_dofs();
+    const auto  comm  = dof_handler.get_communicator();
+    for (const auto &c : coupled)
+      {
+        auto &r     = result[c.second];
+        r.flow_rate = 0;
+        if (with_derivative)
+          {
+            if (r.derivative.size() != dof_handler.n_dofs())
+              r.derivative.reinit(owned, comm);
+            r.derivative = 0;
+          }
+      }
+    const auto        &fe = dof_handler.get_fe();
+    const unsigned int n  = fe.n_dofs_per_cell();
+    dealii::FEFaceValues<dim> fv(mapping,
+                                 fe,
+                                 face_quadrature,
+                                 dealii::update_values |
+                                   dealii::update_normal_vectors |
+                                   dealii::update_JxW_values);
+    const dealii::FEValuesExtractors::Vector     velocities(0);
+    std::vector<Tensor<1, dim>>                  u(face_quadrature.size());
+    std::vector<Tensor<1, dim>>                  uhat(face_quadrature.size());
+    dealii::Vector<double>                       local(n);
+    std::vector<dealii::types::global_dof_index> dofs(n);
+    std::map<const FluidBoundaryCondition<dim> *, double> sums;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned() && cell->at_boundary())
+        for (const auto f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            {
+              const auto it = coupled.find(cell->face(f)->boundary_id());
+              if (it == coupled.end())
+                continue;
+              fv.reinit(cell, f);
+              fv[velocities].get_function_values(*fields.state, u);
+              if (fields.mesh_velocity != nullptr)
+                fv[velocities].get_function_values(*fields.mesh_velocity,
+                                                   uhat);
+              double q_sum = 0;
+              for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                q_sum += ((u[q] - (fields.mesh_velocity != nullptr ?
+                                     uhat[q] :
+                                     Tensor<1, dim>())) *
+                          fv.normal_vector(q)) *
+                         fv.JxW(q);
+              sums[it->second] += q_sum;
+              if (with_derivative)
+                {
+                  local = 0;
+                  for (unsigned int i = 0; i < n; ++i)
+                    for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                      local(i) += fv[velocities].value(i, q) *
+                                  fv.normal_vector(q) * fv.JxW(q);
+                  cell->get_dof_indices(dofs);
+                  constraints.distribute_local_to_global(
+                    local, dofs, result[it->second].derivative);
+                }
+            }
+    for (auto &r : result)
+      {
+        r.second.flow_rate =
+          dealii::Utilities::MPI::sum(sums[r.first], comm);
+        if (with_derivative)
+          r.second.derivative.compress(dealii::VectorOperation::add);
+      }
   }
 
 

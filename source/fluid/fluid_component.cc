@@ -70,10 +70,12 @@ namespace valvefsi
         auto bc =
           BoundaryConditionRegistry<dim>::instance().create(prm.get("Type"));
         bc->parse_parameters(prm, bc_context);
+        bc->parse_common_parameters(prm, bc_context);
         for (const auto id :
              context.boundary_names.ids(name, bc_context.section, "Type"))
           by_id[id] = bc.get();
         conditions.push_back(std::move(bc));
+        condition_names.push_back(name);
         prm.leave_subsection();
       }
     prm.leave_subsection();
@@ -91,18 +93,42 @@ namespace valvefsi
 
   template <int dim>
   void
+  FluidComponent<dim>::connect(const std::vector<Component<dim> *> &components)
+  {
+    for (auto *c : components)
+      if (auto *k = dynamic_cast<const MeshKinematics<dim> *>(c))
+        kinematics = k;
+  }
+
+
+
+  template <int dim>
+  void
   FluidComponent<dim>::setup()
   {
-    const unsigned int mapping_degree =
-      context.mapping_degree > 0 ? context.mapping_degree : params.degree;
-    // The mesh does not move (yet): compute the mapping's support points
-    // (from the manifolds of curved boundaries) once instead of on every
-    // cell visit.
-    mapping = std::make_unique<dealii::MappingQCache<dim>>(mapping_degree);
-    mapping->initialize(dealii::MappingQ<dim>(mapping_degree),
-                        context.triangulation);
+    if (kinematics != nullptr)
+      {
+        geometry.reference  = &kinematics->reference_mapping();
+        geometry.current    = &kinematics->mapping(
+          MeshKinematics<dim>::Level::current);
+        geometry.step       = &kinematics->mapping(
+          MeshKinematics<dim>::Level::step);
+        geometry.kinematics = kinematics;
+      }
+    else
+      {
+        const unsigned int mapping_degree =
+          context.mapping_degree > 0 ? context.mapping_degree : params.degree;
+        // The mesh does not move: compute the mapping's support points
+        // (from the manifolds of curved boundaries) once instead of on
+        // every cell visit.
+        mapping = std::make_unique<dealii::MappingQCache<dim>>(mapping_degree);
+        mapping->initialize(dealii::MappingQ<dim>(mapping_degree),
+                            context.triangulation);
+        geometry.reference = geometry.current = geometry.step = mapping.get();
+      }
     solver = std::make_unique<FluidSolver<dim>>(
-      context, params, linear_params, *mapping, by_id);
+      context, params, linear_params, geometry, by_id);
     {
       dealii::TimerOutput::Scope scope(context.timer, "fluid: setup");
       solver->setup();
@@ -135,10 +161,11 @@ namespace valvefsi
 
 
   template <int dim>
-  void
+  SolveReport
   FluidComponent<dim>::predict(const TimeStepInfo &step)
   {
     solver->predict(step);
+    return SolveReport();
   }
 
 
@@ -166,7 +193,11 @@ namespace valvefsi
   FluidComponent<dim>::functionals(const TimeStepInfo &step)
   {
     dealii::TimerOutput::Scope scope(context.timer, "fluid: functionals");
-    return functional_evaluator->evaluate(*solver, step);
+    auto values = functional_evaluator->evaluate(*solver, step);
+    for (unsigned int i = 0; i < conditions.size(); ++i)
+      for (const auto &v : conditions[i]->functionals(condition_names[i]))
+        values.push_back(v);
+    return values;
   }
 
 
@@ -180,7 +211,7 @@ namespace valvefsi
     dealii::TimerOutput::Scope scope(context.timer, "fluid: output");
     std::vector<std::string>   names(dim, "velocity");
     names.emplace_back("pressure");
-    output->write(*mapping,
+    output->write(solver->mapping(),
                   solver->dof_handler(),
                   solver->state(),
                   names,

@@ -1,4 +1,6 @@
 #include <deal.II/base/timer.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
 
@@ -155,6 +157,88 @@ namespace valvefsi
       dealii::SolverControl                          control;
       mutable dealii::TrilinosWrappers::SolverDirect solver;
     };
+
+    /// matrix + sum_j c_j v_j v_j^T
+    struct LowRankOperator
+    {
+      const dealii::TrilinosWrappers::SparseMatrix         &matrix;
+      const std::vector<FluidLinearSolver::LowRankTerm> &terms;
+
+      void
+      vmult(dealii::TrilinosWrappers::MPI::Vector       &dst,
+            const dealii::TrilinosWrappers::MPI::Vector &src) const
+      {
+        matrix.vmult(dst, src);
+        for (const auto &t : terms)
+          dst.add(t.coefficient * (*t.vector * src), *t.vector);
+      }
+    };
+
+    /// Woodbury correction of a preconditioner (or exact inverse) P of the
+    /// matrix for the low-rank terms.
+    template <typename Inverse>
+    class WoodburyInverse
+    {
+    public:
+      WoodburyInverse(const Inverse                                     &P,
+                      const std::vector<FluidLinearSolver::LowRankTerm> &terms)
+        : P(P)
+        , terms(terms)
+        , k(terms.size())
+      {
+        if (k == 0)
+          return;
+        Z.resize(k);
+        for (unsigned int j = 0; j < k; ++j)
+          {
+            Z[j].reinit(*terms[j].vector, true);
+            P.vmult(Z[j], *terms[j].vector);
+          }
+        dealii::FullMatrix<double> S(k, k);
+        for (unsigned int i = 0; i < k; ++i)
+          {
+            for (unsigned int j = 0; j < k; ++j)
+              S(i, j) = *terms[i].vector * Z[j];
+            S(i, i) += 1.0 / terms[i].coefficient;
+          }
+        S_inverse.reinit(k, k);
+        S_inverse.invert(S);
+      }
+
+      void
+      vmult(dealii::TrilinosWrappers::MPI::Vector       &dst,
+            const dealii::TrilinosWrappers::MPI::Vector &src) const
+      {
+        P.vmult(dst, src);
+        if (k == 0)
+          return;
+        dealii::Vector<double> y(k), w(k);
+        for (unsigned int j = 0; j < k; ++j)
+          y[j] = *terms[j].vector * dst;
+        S_inverse.vmult(w, y);
+        for (unsigned int j = 0; j < k; ++j)
+          dst.add(-w[j], Z[j]);
+      }
+
+    private:
+      const Inverse                                     &P;
+      const std::vector<FluidLinearSolver::LowRankTerm> &terms;
+      const unsigned int                                 k;
+      std::vector<dealii::TrilinosWrappers::MPI::Vector> Z;
+      dealii::FullMatrix<double>                         S_inverse;
+    };
+
+    /// The direct solver as an operator x = A^{-1} b.
+    struct DirectInverse
+    {
+      dealii::TrilinosWrappers::SolverDirect &solver;
+      void
+      vmult(dealii::TrilinosWrappers::MPI::Vector       &dst,
+            const dealii::TrilinosWrappers::MPI::Vector &src) const
+      {
+        solver.solve(dst, src);
+      }
+    };
   } // namespace
 
 
@@ -261,7 +345,8 @@ namespace valvefsi
   FluidLinearSolver::iterate(const dealii::TrilinosWrappers::SparseMatrix &A,
                              dealii::TrilinosWrappers::MPI::Vector        &x,
                              const dealii::TrilinosWrappers::MPI::Vector  &b,
-                             const unsigned int max_iterations)
+                             const unsigned int max_iterations,
+                             const std::vector<LowRankTerm> &low_rank)
   {
     Result        result;
     dealii::Timer timer;
@@ -275,7 +360,15 @@ namespace valvefsi
     x = 0;
     try
       {
-        gmres.solve(A, x, b, *preconditioner);
+        if (low_rank.empty())
+          gmres.solve(A, x, b, *preconditioner);
+        else
+          {
+            const LowRankOperator op{A, low_rank};
+            const WoodburyInverse<dealii::TrilinosWrappers::PreconditionBase>
+              prec(*preconditioner, low_rank);
+            gmres.solve(op, x, b, prec);
+          }
         result.converged = true;
       }
     catch (const dealii::SolverControl::NoConvergence &)
@@ -294,7 +387,8 @@ namespace valvefsi
                            dealii::TrilinosWrappers::MPI::Vector        &x,
                            const dealii::TrilinosWrappers::MPI::Vector  &b,
                            const bool   new_step,
-                           const double tolerance)
+                           const double tolerance,
+                           const std::vector<LowRankTerm> &low_rank)
   {
     relative_tolerance = tolerance;
     if (params.solver == "direct")
@@ -305,7 +399,10 @@ namespace valvefsi
           control,
           dealii::TrilinosWrappers::SolverDirect::AdditionalData(
             false, params.direct_solver));
-        solver.solve(A, x, b);
+        solver.initialize(A);
+        const DirectInverse                  inverse{solver};
+        const WoodburyInverse<DirectInverse> woodbury(inverse, low_rank);
+        woodbury.vmult(x, b);
         solve_time += timer.wall_time();
         Result r;
         r.converged  = true;
@@ -327,14 +424,15 @@ namespace valvefsi
                        b,
                        rebuild ? params.max_iterations :
                                   std::min(params.max_iterations,
-                                          2 * params.rebuild_iterations));
+                                          2 * params.rebuild_iterations),
+                       low_rank);
     r.rebuilt = rebuild;
     if (!r.converged && !rebuild)
       {
         // A stale preconditioner may be the reason: rebuild and retry once.
         const unsigned int spent = r.iterations;
         build(A);
-        r = iterate(A, x, b, params.max_iterations);
+        r = iterate(A, x, b, params.max_iterations, low_rank);
         r.iterations += spent;
         r.rebuilt = true;
       }

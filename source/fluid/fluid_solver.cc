@@ -22,12 +22,12 @@ namespace valvefsi
     const SceneContext<dim>      &context,
     const FluidParameters        &params,
     const LinearSolverParameters &linear_params,
-    const dealii::Mapping<dim>   &mapping,
+    const FluidGeometry<dim>     &geometry,
     const std::map<dealii::types::boundary_id, FluidBoundaryCondition<dim> *>
       &boundary_conditions)
     : context(context)
     , params(params)
-    , map(mapping)
+    , geometry(geometry)
     , bcs(boundary_conditions)
     , fe(dealii::FE_Q<dim>(params.degree),
          dim,
@@ -82,7 +82,7 @@ namespace valvefsi
           target[d] = dealii::Utilities::string_to_double(coords[d]);
         std::map<dealii::types::global_dof_index, dealii::Point<dim>> points;
         dealii::DoFTools::map_dofs_to_support_points(
-          map, dofs, points, fe.component_mask(pressure));
+          *geometry.reference, dofs, points, fe.component_mask(pressure));
         // Candidates: owned pressure nodes that are not hanging. The choice
         // must not depend on the partition, so ties in the distance are
         // broken by the coordinates (not by DoF numbers).
@@ -125,7 +125,7 @@ namespace valvefsi
     for (const auto &b : bcs)
       if (b.second->strong_velocity() != nullptr)
         dealii::VectorTools::interpolate_boundary_values(
-          map,
+          *geometry.reference,
           dofs,
           b.first,
           dealii::Functions::ZeroFunction<dim>(dim + 1),
@@ -166,8 +166,53 @@ namespace valvefsi
     solver.set_constant_modes(modes, params.degree > 1);
 
     fluid_assembler = std::make_unique<FluidAssembler<dim>>(
-      params, map, dofs, const_bcs, context.constants);
+      params, *geometry.step, dofs, const_bcs, context.constants);
     constraints_time = -1e300;
+
+    if (geometry.kinematics != nullptr)
+      {
+        const auto &mesh_dofs = geometry.kinematics->displacement_dof_handler();
+        const auto &mesh_fe   = mesh_dofs.get_fe();
+        check_input(mesh_fe.degree == params.degree,
+                    "Mesh motion",
+                    "Degree",
+                    "the mesh displacement has degree " +
+                      std::to_string(mesh_fe.degree) +
+                      " but the fluid velocity degree " +
+                      std::to_string(params.degree) +
+                      "; the mesh velocity must live in the velocity space "
+                      "(set Degree = 0).");
+        mesh_dof_map.clear();
+        std::vector<bool> done(owned.n_elements(), false);
+        std::vector<dealii::types::global_dof_index> fluid_local(
+          fe.n_dofs_per_cell()),
+          mesh_local(mesh_fe.n_dofs_per_cell());
+        auto mesh_cell = mesh_dofs.begin_active();
+        for (auto cell = dofs.begin_active(); cell != dofs.end();
+             ++cell, ++mesh_cell)
+          if (cell->is_locally_owned())
+            {
+              cell->get_dof_indices(fluid_local);
+              mesh_cell->get_dof_indices(mesh_local);
+              for (unsigned int i = 0; i < fluid_local.size(); ++i)
+                {
+                  const auto ci = fe.system_to_component_index(i);
+                  if (ci.first >= dim || !owned.is_element(fluid_local[i]))
+                    continue;
+                  const auto l = owned.index_within_set(fluid_local[i]);
+                  if (done[l])
+                    continue;
+                  done[l] = true;
+                  mesh_dof_map.emplace_back(
+                    fluid_local[i],
+                    mesh_local[mesh_fe.component_to_system_index(ci.first,
+                                                                 ci.second)]);
+                }
+            }
+        mesh_velocity_step.reinit(owned, relevant, comm);
+        mesh_velocity_new.reinit(owned, relevant, comm);
+        mesh_version = 0;
+      }
   }
 
 
@@ -177,7 +222,8 @@ namespace valvefsi
   FluidSolver<dim>::make_constraints(const double time)
   {
     // Rebuild only if some strongly imposed value depends on time.
-    bool time_dependent = false;
+    // (on a moving mesh the nodes and the wall velocity change every step)
+    bool time_dependent = geometry.kinematics != nullptr;
     for (const auto &b : bcs)
       time_dependent = time_dependent || b.second->is_time_dependent();
     if (constraints_time > -1e300 && !time_dependent)
@@ -190,13 +236,25 @@ namespace valvefsi
       if (b.second->strong_velocity() != nullptr)
         {
           b.second->set_time(time);
+          std::map<dealii::types::global_dof_index, double> values;
           dealii::VectorTools::interpolate_boundary_values(
-            map,
+            *geometry.current,
             dofs,
             b.first,
             *b.second->strong_velocity(),
-            nonzero_constraints,
+            values,
             fe.component_mask(velocities));
+          // no-slip on a moving wall: the mesh velocity at the nodes
+          if (b.second->follows_mesh() && geometry.kinematics != nullptr)
+            for (auto &v : values)
+              v.second = mesh_velocity_new[v.first];
+          for (const auto &v : values)
+            if (nonzero_constraints.can_store_line(v.first) &&
+                !nonzero_constraints.is_constrained(v.first))
+              {
+                nonzero_constraints.add_line(v.first);
+                nonzero_constraints.set_inhomogeneity(v.first, v.second);
+              }
         }
     add_slip_constraints(nonzero_constraints);
     // (the pressure pin is not in these constraints: set_pin() sets its value)
@@ -234,7 +292,21 @@ namespace valvefsi
         slip.insert(b.first);
     if (!slip.empty())
       dealii::VectorTools::compute_no_normal_flux_constraints(
-        dofs, 0, slip, constraints, map);
+        dofs, 0, slip, constraints, *geometry.reference);
+    std::set<dealii::types::boundary_id> tangential;
+    for (const auto &b : bcs)
+      if (b.second->zero_tangential_velocity())
+        tangential.insert(b.first);
+    if (!tangential.empty())
+      {
+        const dealii::Functions::ZeroFunction<dim> zero(dim);
+        std::map<dealii::types::boundary_id, const dealii::Function<dim> *>
+          functions;
+        for (const auto id : tangential)
+          functions[id] = &zero;
+        dealii::VectorTools::compute_nonzero_tangential_flux_constraints(
+          dofs, 0, tangential, functions, constraints, *geometry.reference);
+      }
   }
 
 
@@ -267,11 +339,18 @@ namespace valvefsi
                                  "Velocity time derivative");
     initial.function().set_time(t0);
     initial_rate.function().set_time(t0);
-    dealii::VectorTools::interpolate(map, dofs, initial.function(), iterate);
-    dealii::VectorTools::interpolate(map,
+    update_mesh_velocity();
+    dealii::VectorTools::interpolate(*geometry.current,
+                                     dofs,
+                                     initial.function(),
+                                     iterate);
+    dealii::VectorTools::interpolate(*geometry.current,
                                      dofs,
                                      initial_rate.function(),
                                      old_rate);
+    if (geometry.kinematics != nullptr &&
+        context.time.mode != TimeParameters::Mode::steady)
+      add_mesh_convection_to_rate(initial.function());
     hanging.distribute(iterate);
     hanging.distribute(old_rate);
     // The initial velocity satisfies the strongly imposed values at t0.
@@ -283,6 +362,115 @@ namespace valvefsi
     output_state = iterate;
     output_rate  = old_rate;
     current_time = t0;
+    // the initial flow rates start the state of Windkessel outflows
+    state_ghosted = iterate;
+    update_flow_rates(nullptr, false);
+    for (auto &b : flow)
+      const_cast<FluidBoundaryCondition<dim> *>(b.first)->initialize_state(
+        b.second.flow_rate);
+  }
+
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::add_mesh_convection_to_rate(
+    const dealii::Function<dim> &initial_velocity)
+  {
+    // The unknown rate is the time derivative at fixed referential
+    // coordinates, d/dt u(x(X, t), t) = du/dt + (uhat . grad) u; the input
+    // gives du/dt. The directional derivative of the initial velocity along
+    // the mesh velocity at each node, by a central difference.
+    const dealii::Quadrature<dim> nodes(fe.get_unit_support_points());
+    dealii::FEValues<dim>         fv(*geometry.current,
+                             fe,
+                             nodes,
+                             dealii::update_values |
+                               dealii::update_quadrature_points);
+    const dealii::FEValuesExtractors::Vector     velocities(0);
+    std::vector<dealii::Tensor<1, dim>>          uhat(nodes.size());
+    std::vector<dealii::types::global_dof_index> local(fe.n_dofs_per_cell());
+    std::vector<bool> done(owned.n_elements(), false);
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fv.reinit(cell);
+          fv[velocities].get_function_values(mesh_velocity_new, uhat);
+          cell->get_dof_indices(local);
+          const double h = cell->diameter();
+          for (unsigned int q = 0; q < nodes.size(); ++q)
+            {
+              const auto ci = fe.system_to_component_index(q);
+              if (ci.first >= dim || !owned.is_element(local[q]))
+                continue;
+              const auto l = owned.index_within_set(local[q]);
+              if (done[l] || uhat[q].norm() == 0)
+                continue;
+              done[l]            = true;
+              const double     s = 1e-4 * h / uhat[q].norm();
+              const auto      &x = fv.quadrature_point(q);
+              old_rate[local[q]] +=
+                (initial_velocity.value(x + s * uhat[q], ci.first) -
+                 initial_velocity.value(x - s * uhat[q], ci.first)) /
+                (2 * s);
+            }
+        }
+    old_rate.compress(dealii::VectorOperation::insert);
+  }
+
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::update_mesh_velocity()
+  {
+    if (geometry.kinematics == nullptr ||
+        geometry.kinematics->version() == mesh_version)
+      return;
+    using Level = typename MeshKinematics<dim>::Level;
+    for (const auto level : {Level::step, Level::current})
+      {
+        const auto &src = geometry.kinematics->velocity(level);
+        for (const auto &m : mesh_dof_map)
+          work[m.first] = src[m.second];
+        work.compress(dealii::VectorOperation::insert);
+        (level == Level::step ? mesh_velocity_step : mesh_velocity_new) = work;
+      }
+    mesh_version = geometry.kinematics->version();
+  }
+
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::update_flow_rates(const TimeStepInfo *step,
+                                      const bool          with_derivative)
+  {
+    bool any = false;
+    for (const auto &b : bcs)
+      any = any || b.second->needs_flow_rate();
+    if (!any)
+      return;
+    typename FluidAssembler<dim>::Fields  fields;
+    typename FluidAssembler<dim>::Options options;
+    fields.state = &state_ghosted;
+    if (geometry.kinematics != nullptr)
+      fields.mesh_velocity =
+        step != nullptr ? &mesh_velocity_step : &mesh_velocity_new;
+    options.mapping = step != nullptr ? geometry.step : geometry.current;
+    fluid_assembler->flow_rates(
+      fields, options, zero_constraints, with_derivative, flow);
+    if (with_derivative)
+      low_rank.clear();
+    const double cf = step != nullptr ? step->scheme.alpha_f : 1.0;
+    for (auto &b : flow)
+      {
+        auto *bc = const_cast<FluidBoundaryCondition<dim> *>(b.first);
+        bc->set_flow_rate(b.second.flow_rate);
+        if (with_derivative && bc->flow_rate_stiffness() > 0)
+          low_rank.push_back(
+            {cf * bc->flow_rate_stiffness(), &b.second.derivative});
+      }
   }
 
 
@@ -338,6 +526,9 @@ namespace valvefsi
     typename FluidAssembler<dim>::Options options;
     fields.state   = &state_ghosted;
     options.matrix = with_matrix;
+    update_flow_rates(step, with_matrix);
+    if (step != nullptr && geometry.kinematics != nullptr)
+      fields.mesh_velocity = &mesh_velocity_step;
     if (step != nullptr)
       {
         fields.rate  = &rate_ghosted;
@@ -422,7 +613,8 @@ namespace valvefsi
         {
           dealii::TimerOutput::Scope scope(context.timer,
                                            "fluid: linear solve");
-          lin = solver.solve(jacobian, update, residual, it == 0, eta);
+          lin =
+            solver.solve(jacobian, update, residual, it == 0, eta, low_rank);
         }
         report.linear_iterations += lin.iterations;
         zero_constraints.distribute(update);
@@ -502,10 +694,16 @@ namespace valvefsi
   SolveReport
   FluidSolver<dim>::solve_steady()
   {
+    for (auto &b : bcs)
+      b.second->begin_step(nullptr);
     make_constraints(current_time);
     nonzero_constraints.distribute(iterate);
     set_pin(nullptr);
-    return newton(nullptr);
+    const auto report = newton(nullptr);
+    if (report.accepted)
+      for (auto &b : flow)
+        const_cast<FluidBoundaryCondition<dim> *>(b.first)->end_step();
+    return report;
   }
 
 
@@ -514,6 +712,9 @@ namespace valvefsi
   void
   FluidSolver<dim>::predict(const TimeStepInfo &step)
   {
+    update_mesh_velocity();
+    for (auto &b : bcs)
+      b.second->begin_step(&step);
     make_constraints(step.t_new);
     iterate = old_solution;
     if (params.newton.predictor == "constant rate")
@@ -544,6 +745,9 @@ namespace valvefsi
   void
   FluidSolver<dim>::accept_step(const TimeStepInfo &)
   {
+    // (the flow rates of the accepted iterate are the last ones computed)
+    for (auto &b : flow)
+      const_cast<FluidBoundaryCondition<dim> *>(b.first)->end_step();
     old_solution = iterate;
     old_rate     = new_rate;
     old_pressure = new_state; // u_{n+1}, p_{n+1} from update_state()
@@ -563,6 +767,9 @@ namespace valvefsi
     typename FluidAssembler<dim>::Options options;
     fields.state        = &output_state;
     fields.rate         = dt > 0 ? &output_rate : nullptr;
+    fields.mesh_velocity =
+      geometry.kinematics != nullptr ? &mesh_velocity_new : nullptr;
+    options.mapping     = geometry.current;
     options.matrix      = false;
     options.dt          = dt;
     options.time        = current_time;
@@ -603,7 +810,21 @@ namespace valvefsi
   const dealii::Mapping<dim> &
   FluidSolver<dim>::mapping() const
   {
-    return map;
+    return *geometry.current;
+  }
+
+  template <int dim>
+  unsigned long
+  FluidSolver<dim>::geometry_version() const
+  {
+    return geometry.kinematics != nullptr ? geometry.kinematics->version() : 0;
+  }
+
+  template <int dim>
+  const dealii::TrilinosWrappers::MPI::Vector *
+  FluidSolver<dim>::mesh_velocity() const
+  {
+    return geometry.kinematics != nullptr ? &mesh_velocity_new : nullptr;
   }
 
   template <int dim>

@@ -32,7 +32,10 @@ namespace valvefsi
         "Name of a deal.II GridGenerator function, e.g. hyper_cube, "
         "hyper_rectangle, subdivided_hyper_rectangle, channel_with_cylinder, "
         "hyper_ball, cylinder (any name accepted by "
-        "GridGenerator::generate_from_name_and_arguments).");
+        "GridGenerator::generate_from_name_and_arguments), or one of "
+        "ValveFSI's generators: 'pipe' (3D O-grid tube, subsection Pipe; "
+        "boundary ids 0 inflow, 1 outflow, 2 wall; Generator arguments are "
+        "ignored).");
       prm.declare_entry(
         "Generator arguments",
         "0: 1: true",
@@ -84,6 +87,7 @@ namespace valvefsi
       prm.leave_subsection();
     }
     prm.leave_subsection();
+    PipeParameters::declare_parameters(prm);
   }
 
 
@@ -105,6 +109,7 @@ namespace valvefsi
     boundary_steps        = prm.get_integer("Boundary steps");
     prm.leave_subsection();
     prm.leave_subsection();
+    pipe.parse_parameters(prm);
     check_input(source != "file" || !mesh_file.empty(),
                 "Geometry",
                 "Mesh file",
@@ -171,7 +176,9 @@ namespace valvefsi
               const BoundaryNames                               &names,
               const ExpressionConstants                         &constants)
   {
-    if (params.source == "generator")
+    if (params.source == "generator" && params.generator == "pipe")
+      make_pipe(tria, params.pipe);
+    else if (params.source == "generator")
       {
         try
           {

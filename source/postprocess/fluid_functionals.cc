@@ -363,7 +363,9 @@ namespace valvefsi
       }
 
     points_ready = false;
-    if (!all_points.empty())
+    // (on a moving mesh the points are located when the first functionals
+    // are evaluated: the moving configuration does not exist yet)
+    if (!all_points.empty() && solver.mesh_velocity() == nullptr)
       {
         point_cache.reinit(all_points,
                            dof_handler.get_triangulation(),
@@ -418,7 +420,21 @@ namespace valvefsi
           }
       }
 
-    // Point pressures
+    // Point pressures (located again whenever the mesh moved)
+    if (!all_points.empty() && (!points_ready || solver.geometry_version() !=
+                                                   points_version))
+      {
+        point_cache.reinit(all_points,
+                           dof_handler.get_triangulation(),
+                           mapping);
+        check_input(point_cache.all_points_found(),
+                    "Fluid/Functionals",
+                    "Pressure points",
+                    "a point of Pressure points, Pressure differences or "
+                    "Velocity points lies outside the (moved) mesh.");
+        points_ready   = true;
+        points_version = solver.geometry_version();
+      }
     if (points_ready)
       {
         const auto   v = dealii::VectorTools::point_values<dim + 1>(point_cache,

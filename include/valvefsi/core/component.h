@@ -76,9 +76,32 @@ namespace valvefsi
     virtual std::string
     name() const = 0;
 
+    /**
+     * Components are driven in increasing order() (stable for equal
+     * values): a mesh motion driven by prescribed data moves the mesh
+     * before the fluid predicts its step on it.
+     */
+    virtual unsigned int
+    order() const
+    {
+      return 1;
+    }
+
     /// Read this component's parameters (declared by its registry entry).
     virtual void
     parse_parameters(dealii::ParameterHandler &prm) = 0;
+
+    /**
+     * Called once after all components of the scene exist and before
+     * setup(): a component looks up the interfaces it needs from the others
+     * (e.g. the fluid takes the mesh motion's MeshKinematics). The default
+     * needs nothing.
+     */
+    virtual void
+    connect(const std::vector<Component<dim> *> &components)
+    {
+      (void)components;
+    }
 
     /// Allocate DoFs, matrices and vectors on the scene's mesh.
     virtual void
@@ -92,8 +115,9 @@ namespace valvefsi
     virtual SolveReport
     solve_steady() = 0;
 
-    /// Prepare step n -> n+1 (predictor).
-    virtual void
+    /// Prepare step n -> n+1 (predictor). A report that is not accepted
+    /// stops the run (e.g. the mesh motion would invert a cell).
+    virtual SolveReport
     predict(const TimeStepInfo &step) = 0;
 
     /// One block of the coupling iteration: solve this component's

@@ -5,6 +5,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <valvefsi/core/expression.h>
+#include <valvefsi/core/generalized_alpha.h>
 #include <valvefsi/core/registry.h>
 #include <valvefsi/fluid/local_assembly.h>
 
@@ -77,7 +78,83 @@ namespace valvefsi
     assemble_face_point(const FacePointData<dim> &data,
                         LocalSystem<dim>         &local,
                         const bool                with_matrix) const;
+
+    /**
+     * Whether the velocity equals the mesh velocity on this boundary
+     * (no-slip on a moving wall), imposed strongly at the nodes.
+     */
+    virtual bool
+    follows_mesh() const;
+
+    /// Whether the tangential velocity is set to zero strongly.
+    virtual bool
+    zero_tangential_velocity() const;
+
+    /**
+     * Flow-rate coupled conditions (resistance, Windkessel): the traction
+     * is -P(Q) n with Q = int (u - uhat).n ds over the boundary at the time
+     * level of the residual. The fluid computes Q before every residual
+     * evaluation (set_flow_rate()) and adds the tangent
+     * alpha_f dP/dQ v v^T, v_i = int N_i n ds, as a low-rank term of the
+     * Jacobian (FluidLinearSolver).
+     */
+    virtual bool
+    needs_flow_rate() const;
+
+    virtual void
+    set_flow_rate(const double flow_rate);
+
+    /// dP/dQ at the current flow rate.
+    virtual double
+    flow_rate_stiffness() const;
+
+    /// The pressure P(Q) of the traction -P n at the current flow rate.
+    virtual double
+    flow_rate_pressure() const;
+
+    /// A new step (nullptr: the steady problem) begins.
+    virtual void
+    begin_step(const TimeStepInfo *step);
+
+    /// The step is accepted with the current flow rate.
+    virtual void
+    end_step();
+
+    /// The initial state: the flow rate of the initial condition.
+    virtual void
+    initialize_state(const double flow_rate);
+
+    /// Functionals of the condition's own state, named with @p name.
+    virtual std::vector<std::pair<std::string, double>>
+    functionals(const std::string &name) const;
+
+    /**
+     * Read the entries every type has (Backflow stabilization); called
+     * after parse_parameters().
+     */
+    void
+    parse_common_parameters(dealii::ParameterHandler       &prm,
+                            const BoundaryConditionContext &context);
+
+    /// gamma of the backflow stabilization -gamma rho min((u-uhat).n, 0) u
+    /// (Esmaily-Moghadam et al. 2011); 0: none.
+    double
+    backflow_coefficient() const;
+
+  private:
+    double backflow = 0;
   };
+
+  /**
+   * Add the backflow stabilization -gamma rho min(a.n, 0) (w.u) at one face
+   * quadrature point (and its derivative) to @p local.
+   */
+  template <int dim>
+  void
+  add_backflow_stabilization(const FacePointData<dim> &data,
+                             const double              gamma,
+                             LocalSystem<dim>         &local,
+                             const bool                with_matrix);
 
   template <int dim>
   using BoundaryConditionRegistry = Registry<FluidBoundaryCondition<dim>>;

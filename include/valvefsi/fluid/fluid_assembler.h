@@ -75,7 +75,31 @@ namespace valvefsi
       const std::set<dealii::types::boundary_id> *skip_faces = nullptr;
       /// only cells with cell_filter[active_cell_index] (nullptr: all)
       const std::vector<bool> *cell_filter = nullptr;
+      /// the configuration to assemble on (nullptr: the constructor's)
+      const dealii::Mapping<dim> *mapping = nullptr;
     };
+
+    /// Flow rate Q = int (u - uhat).n ds through the boundaries of one
+    /// flow-rate coupled condition, and v_i = int N_i n ds (the derivative
+    /// of Q with respect to the velocity at the residual's time level).
+    struct FlowRate
+    {
+      double                                flow_rate = 0;
+      dealii::TrilinosWrappers::MPI::Vector derivative;
+    };
+
+    /**
+     * Compute FlowRate for every condition with needs_flow_rate(); the
+     * derivative vectors (owned, @p constraints applied) only if
+     * @p with_derivative.
+     */
+    void
+    flow_rates(const Fields                                     &fields,
+               const Options                                    &options,
+               const dealii::AffineConstraints<double>          &constraints,
+               const bool                                        with_derivative,
+               std::map<const FluidBoundaryCondition<dim> *, FlowRate> &result)
+      const;
 
     FluidAssembler(
       const FluidParameters                               &params,

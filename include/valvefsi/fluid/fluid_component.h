@@ -39,6 +39,9 @@ namespace valvefsi
     parse_parameters(dealii::ParameterHandler &prm) override;
 
     void
+    connect(const std::vector<Component<dim> *> &components) override;
+
+    void
     setup() override;
 
     void
@@ -47,7 +50,7 @@ namespace valvefsi
     SolveReport
     solve_steady() override;
 
-    void
+    SolveReport
     predict(const TimeStepInfo &step) override;
 
     SolveReport
@@ -79,7 +82,10 @@ namespace valvefsi
     std::vector<std::unique_ptr<FluidBoundaryCondition<dim>>> conditions;
     std::map<dealii::types::boundary_id, FluidBoundaryCondition<dim> *> by_id;
 
-    std::unique_ptr<dealii::MappingQCache<dim>> mapping;
+    std::unique_ptr<dealii::MappingQCache<dim>> mapping; ///< fixed mesh
+    const MeshKinematics<dim>                  *kinematics = nullptr;
+    FluidGeometry<dim>                          geometry;
+    std::vector<std::string>                    condition_names;
     std::unique_ptr<FluidSolver<dim>>           solver;
     std::unique_ptr<FluidFunctionals<dim>>      functional_evaluator;
     std::unique_ptr<FieldOutput<dim>>           output;

@@ -63,6 +63,13 @@ namespace valvefsi
       bool         rebuilt    = false;
     };
 
+    /// A term c v v^T added to the matrix (flow-rate coupled outflows).
+    struct LowRankTerm
+    {
+      double                                       coefficient = 0;
+      const dealii::TrilinosWrappers::MPI::Vector *vector      = nullptr;
+    };
+
     explicit FluidLinearSolver(const LinearSolverParameters &params);
 
     /// Constant modes per component (for AMG), from DoFTools.
@@ -79,12 +86,20 @@ namespace valvefsi
      * forcing_term()). @p new_step tells whether this is the first solve of
      * a time step.
      */
+    /**
+     * With @p low_rank terms, the operator is matrix + sum c v v^T (applied
+     * matrix-free) and the preconditioner P is corrected by the Woodbury
+     * formula, (P + V C V^T)^{-1} = P^{-1} - Z (C^{-1} + V^T Z)^{-1} Z^T...
+     * with Z = P^{-1} V, so the low-rank part costs GMRES nothing; with the
+     * direct solver the same formula gives the exact solution.
+     */
     Result
     solve(const dealii::TrilinosWrappers::SparseMatrix &matrix,
           dealii::TrilinosWrappers::MPI::Vector        &x,
           const dealii::TrilinosWrappers::MPI::Vector  &b,
           const bool                                    new_step,
-          const double                                  tolerance);
+          const double                                  tolerance,
+          const std::vector<LowRankTerm>               &low_rank = {});
 
     /**
      * The relative tolerance for Newton iteration @p iteration (0-based)
@@ -112,7 +127,8 @@ namespace valvefsi
     iterate(const dealii::TrilinosWrappers::SparseMatrix &matrix,
             dealii::TrilinosWrappers::MPI::Vector        &x,
             const dealii::TrilinosWrappers::MPI::Vector  &b,
-            const unsigned int                            max_iterations);
+            const unsigned int                            max_iterations,
+            const std::vector<LowRankTerm>               &low_rank);
 
     const LinearSolverParameters  &params;
     std::vector<std::vector<bool>> constant_modes;

@@ -17,12 +17,31 @@
 #include <valvefsi/fluid/fluid_assembler.h>
 #include <valvefsi/fluid/fluid_linear_solver.h>
 #include <valvefsi/fluid/fluid_parameters.h>
+#include <valvefsi/mesh_motion/mesh_kinematics.h>
 
 #include <map>
 #include <memory>
 
 namespace valvefsi
 {
+  /**
+   * The configurations the fluid is assembled on. On a fixed mesh all three
+   * mappings are the same object and kinematics is nullptr.
+   */
+  template <int dim>
+  struct FluidGeometry
+  {
+    /// undeformed configuration (DoF support points at setup, normals of
+    /// slip and tangential constraints)
+    const dealii::Mapping<dim> *reference = nullptr;
+    /// configuration at t_{n+1}: boundary values, functionals, output
+    const dealii::Mapping<dim> *current = nullptr;
+    /// configuration of the step's residual (t_{n+alpha_f})
+    const dealii::Mapping<dim> *step = nullptr;
+    /// the moving mesh (nullptr: fixed)
+    const MeshKinematics<dim> *kinematics = nullptr;
+  };
+
   /**
    * The discrete fluid problem: the Q_k-Q_k velocity-pressure space on the
    * scene's mesh, the constraints (hanging nodes, strong Dirichlet
@@ -43,7 +62,7 @@ namespace valvefsi
     FluidSolver(const SceneContext<dim>                       &context,
                 const FluidParameters                         &params,
                 const LinearSolverParameters                  &linear_params,
-                const dealii::Mapping<dim>                    &mapping,
+                const FluidGeometry<dim>                      &geometry,
                 const std::map<dealii::types::boundary_id,
                                FluidBoundaryCondition<dim> *> &bcs);
 
@@ -113,6 +132,15 @@ namespace valvefsi
     double
     time() const;
 
+    /// Changes whenever the configuration changes (moving meshes).
+    unsigned long
+    geometry_version() const;
+
+    /// Mesh velocity at t_{n+1} in the fluid's layout (ghosted), or
+    /// nullptr on a fixed mesh.
+    const dealii::TrilinosWrappers::MPI::Vector *
+    mesh_velocity() const;
+
     /// Wall times of the phases (assembly, preconditioner setup, solve).
     double assembly_time = 0;
     const FluidLinearSolver &
@@ -140,9 +168,23 @@ namespace valvefsi
     void
     update_state(const TimeStepInfo *step);
 
+    /// Copy the mesh velocities of the kinematics into the fluid layout
+    /// (if they changed).
+    void
+    update_mesh_velocity();
+
+    /// Add (uhat . grad) u0 to the initial rate (moving meshes).
+    void
+    add_mesh_convection_to_rate(const dealii::Function<dim> &initial_velocity);
+
+    /// Flow rates of the flow-rate coupled conditions at the current
+    /// fields; the low-rank Jacobian terms if @p with_derivative.
+    void
+    update_flow_rates(const TimeStepInfo *step, const bool with_derivative);
+
     const SceneContext<dim>                                            &context;
     const FluidParameters                                              &params;
-    const dealii::Mapping<dim>                                         &map;
+    const FluidGeometry<dim>                                            geometry;
     std::map<dealii::types::boundary_id, FluidBoundaryCondition<dim> *> bcs;
     std::map<dealii::types::boundary_id, const FluidBoundaryCondition<dim> *>
       const_bcs;
@@ -186,6 +228,20 @@ namespace valvefsi
 
     double current_time     = 0;
     double constraints_time = -1e300;
+
+    // moving mesh: mesh velocities in the fluid layout
+    std::vector<std::pair<dealii::types::global_dof_index,
+                          dealii::types::global_dof_index>>
+                                          mesh_dof_map; ///< (fluid, mesh)
+    unsigned long                         mesh_version = 0;
+    dealii::TrilinosWrappers::MPI::Vector mesh_velocity_step; ///< ghosted
+    dealii::TrilinosWrappers::MPI::Vector mesh_velocity_new;  ///< ghosted
+
+    // flow-rate coupled conditions
+    std::map<const FluidBoundaryCondition<dim> *,
+             typename FluidAssembler<dim>::FlowRate>
+                                                   flow;
+    std::vector<FluidLinearSolver::LowRankTerm> low_rank;
   };
 } // namespace valvefsi
 

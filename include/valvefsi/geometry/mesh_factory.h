@@ -6,6 +6,7 @@
 
 #include <valvefsi/core/expression.h>
 #include <valvefsi/geometry/boundary_names.h>
+#include <valvefsi/geometry/pipe_generator.h>
 
 #include <string>
 
@@ -27,6 +28,7 @@ namespace valvefsi
     unsigned int region_steps = 0;
     std::string  refinement_boundaries;
     unsigned int boundary_steps = 0;
+    PipeParameters pipe; ///< Generator = pipe
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

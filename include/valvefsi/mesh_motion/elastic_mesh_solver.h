@@ -1,0 +1,89 @@
+#ifndef valvefsi_mesh_motion_elastic_mesh_solver_h
+#define valvefsi_mesh_motion_elastic_mesh_solver_h
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <memory>
+
+namespace valvefsi
+{
+  /// Parameters of ElasticMeshSolver (subsection Mesh motion).
+  struct ElasticMeshParameters
+  {
+    double       stiffening_exponent = 1.0;
+    double       poisson_ratio       = 0.3;
+    double       tolerance           = 1e-10; ///< relative to the initial residual
+    unsigned int max_iterations      = 1000;
+  };
+
+  /**
+   * The fictitious linear-elastic problem that moves the fluid mesh
+   * (Tezduyar et al. 1992; Johnson & Tezduyar 1994; Hsu et al. 2015,
+   * Sec. 2.2): find the mesh displacement d with the boundary data such that
+   *
+   *   int s(x) [2 mu eps(w):eps(d) + lambda div w div d] dx = 0,
+   *   s(x) = (J0 / J(x))^chi,
+   *
+   * where J is the Jacobian determinant of the map from the unit cell to
+   * the undeformed cell (small cells are stiffer and deform less), J0 the
+   * mean of J, and chi the stiffening exponent (0: no stiffening). The
+   * problem is posed on the undeformed mesh (a total, linear formulation),
+   * so its matrix is assembled and its AMG preconditioner built once; each
+   * step is one CG solve with new boundary data.
+   */
+  template <int dim>
+  class ElasticMeshSolver
+  {
+  public:
+    using Parameters = ElasticMeshParameters;
+
+    ElasticMeshSolver(const dealii::DoFHandler<dim> &dof_handler,
+                      const dealii::Mapping<dim>    &reference_mapping,
+                      const Parameters              &params,
+                      MPI_Comm                       comm);
+
+    /**
+     * Assemble the matrices: one with the hanging-node constraints
+     * @p hanging only (to apply to boundary data), one with the homogeneous
+     * form of all constraints @p homogeneous (to solve with).
+     */
+    void
+    setup(const dealii::IndexSet                  &owned,
+          const dealii::IndexSet                  &relevant,
+          const dealii::AffineConstraints<double> &hanging,
+          const dealii::AffineConstraints<double> &homogeneous);
+
+    /**
+     * Solve with the constraints @p constraints (same lines as the
+     * homogeneous ones, with the boundary data as inhomogeneities) into the
+     * owned vector @p displacement. Returns the CG iteration count.
+     */
+    unsigned int
+    solve(const dealii::AffineConstraints<double> &constraints,
+          const dealii::AffineConstraints<double> &homogeneous,
+          dealii::TrilinosWrappers::MPI::Vector   &displacement);
+
+    double setup_time = 0;
+    double solve_time = 0;
+
+  private:
+    const dealii::DoFHandler<dim> &dof_handler;
+    const dealii::Mapping<dim>    &mapping;
+    const Parameters               params;
+    MPI_Comm                       comm;
+
+    dealii::TrilinosWrappers::SparseMatrix       full_matrix;
+    dealii::TrilinosWrappers::SparseMatrix       matrix;
+    dealii::TrilinosWrappers::PreconditionAMG    amg;
+    dealii::TrilinosWrappers::MPI::Vector        rhs;
+    dealii::TrilinosWrappers::MPI::Vector        increment;
+  };
+} // namespace valvefsi
+
+#endif

@@ -1,0 +1,65 @@
+#ifndef valvefsi_mesh_motion_mesh_kinematics_h
+#define valvefsi_mesh_motion_mesh_kinematics_h
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+namespace valvefsi
+{
+  /**
+   * The narrow interface through which a component that moves the mesh
+   * (the mesh-motion component) hands the moving geometry to the
+   * components assembled on it (the fluid). The mesh displacement d is a
+   * vector field FE_Q(k)^dim on the scene's triangulation (the vertices stay
+   * where p4est put them); the geometry is the reference configuration
+   * plus d, evaluated through MappingQCache objects.
+   *
+   * Two configurations matter in a generalized-alpha step n -> n+1:
+   * - Level::current: t_{n+1} (d_{n+1}, mesh velocity v_{n+1}); boundary
+   *   values, functionals and output use it;
+   * - Level::step: the configuration the residual of the step is evaluated
+   *   on, d_{n+alpha_f} = d_n + alpha_f (d_{n+1} - d_n), and the mesh
+   *   velocity the residual uses, v_{n+alpha_m} (see doc/design.md, section
+   *   "ALE").
+   * Before the first step and in steady runs both are the initial state.
+   */
+  template <int dim>
+  class MeshKinematics
+  {
+  public:
+    enum class Level
+    {
+      current,
+      step
+    };
+
+    virtual ~MeshKinematics() = default;
+
+    /// The DoF handler of the displacement (FESystem(FE_Q(k), dim)).
+    virtual const dealii::DoFHandler<dim> &
+    displacement_dof_handler() const = 0;
+
+    /// The mapping of the configuration at @p level.
+    virtual const dealii::Mapping<dim> &
+    mapping(const Level level) const = 0;
+
+    /// The mapping of the undeformed (reference) configuration.
+    virtual const dealii::Mapping<dim> &
+    reference_mapping() const = 0;
+
+    /// Mesh displacement at @p level (ghosted).
+    virtual const dealii::TrilinosWrappers::MPI::Vector &
+    displacement(const Level level) const = 0;
+
+    /// Mesh velocity at @p level (ghosted).
+    virtual const dealii::TrilinosWrappers::MPI::Vector &
+    velocity(const Level level) const = 0;
+
+    /// Changes whenever the geometry or the mesh velocity changes.
+    virtual unsigned long
+    version() const = 0;
+  };
+} // namespace valvefsi
+
+#endif

@@ -1,0 +1,185 @@
+#ifndef valvefsi_mesh_motion_mesh_motion_component_h
+#define valvefsi_mesh_motion_mesh_motion_component_h
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/fe/mapping_q_cache.h>
+#include <deal.II/lac/affine_constraints.h>
+
+#include <valvefsi/core/component.h>
+#include <valvefsi/mesh_motion/elastic_mesh_solver.h>
+#include <valvefsi/mesh_motion/mesh_kinematics.h>
+#include <valvefsi/postprocess/field_output.h>
+
+#include <map>
+#include <memory>
+
+namespace valvefsi
+{
+  /**
+   * Subsection "Mesh motion".
+   */
+  struct MeshMotionParameters
+  {
+    std::string  method = "elastic"; ///< elastic | prescribed
+    std::string  displacement;       ///< prescribed: d(x, t)
+    unsigned int degree = 0;         ///< 0: Fluid/Degree
+    double       minimum_jacobian_ratio = 0.05;
+    std::string  velocity_level         = "alpha_m";
+    ElasticMeshParameters elastic;
+
+    struct Boundary
+    {
+      std::string type = "fixed"; ///< fixed | displacement | slide | free
+      std::string displacement;
+    };
+    std::map<std::string, Boundary> boundaries;
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm,
+                       const InputFile          &input,
+                       const unsigned int        dim);
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm,
+                     const BoundaryNames      &names);
+  };
+
+  /**
+   * The component "mesh motion": moves the scene's mesh, either by a
+   * prescribed displacement field d(x, t) (for verification) or by the
+   * fictitious linear-elastic problem of ElasticMeshSolver with displacement
+   * data on named boundaries. The mesh velocity follows from d by the
+   * generalized-alpha relation of the fluid, d_{n+1} = d_n + dt ((1 -
+   * gamma) v_n + gamma v_{n+1}), so that geometry and mesh velocity are
+   * integrated consistently in time.
+   *
+   * Each step the minimum ratio J/J_ref of the Jacobian determinants of the
+   * deformed and undeformed cells (at the quadrature points and vertices)
+   * is computed; below Minimum Jacobian ratio the run stops, before any
+   * cell inverts, with the last good state written.
+   */
+  template <int dim>
+  class MeshMotionComponent : public Component<dim>, public MeshKinematics<dim>
+  {
+  public:
+    explicit MeshMotionComponent(const SceneContext<dim> &context);
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm, const InputFile &input);
+
+    std::string
+    name() const override;
+
+    unsigned int
+    order() const override;
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm) override;
+
+    void
+    setup() override;
+
+    void
+    initialize(const double t0) override;
+
+    SolveReport
+    solve_steady() override;
+
+    SolveReport
+    predict(const TimeStepInfo &step) override;
+
+    SolveReport
+    solve_step(const TimeStepInfo &step) override;
+
+    void
+    accept_step(const TimeStepInfo &step) override;
+
+    FunctionalValues
+    functionals(const TimeStepInfo &step) override;
+
+    void
+    write_output(const unsigned int output_index,
+                 const double       time,
+                 const std::string &suffix) override;
+
+    std::map<std::string, unsigned long long>
+    n_dofs() const override;
+
+    std::map<std::string, double>
+    phase_times() const override;
+
+    // MeshKinematics
+    const dealii::DoFHandler<dim> &
+    displacement_dof_handler() const override;
+
+    const dealii::Mapping<dim> &
+    mapping(const typename MeshKinematics<dim>::Level level) const override;
+
+    const dealii::Mapping<dim> &
+    reference_mapping() const override;
+
+    const dealii::TrilinosWrappers::MPI::Vector &
+    displacement(
+      const typename MeshKinematics<dim>::Level level) const override;
+
+    const dealii::TrilinosWrappers::MPI::Vector &
+    velocity(const typename MeshKinematics<dim>::Level level) const override;
+
+    unsigned long
+    version() const override;
+
+  private:
+    /// d at time t into @p d (owned): prescribed field or elastic solve.
+    unsigned int
+    compute_displacement(const double                           t,
+                         dealii::TrilinosWrappers::MPI::Vector &d);
+
+    /// Update the ghosted vectors and mappings of both levels.
+    void
+    update_geometry(const TimeStepInfo *step);
+
+    /// Fill @p cache with the configuration undeformed + @p d (ghosted).
+    void
+    initialize_mapping(dealii::MappingQCache<dim>                  &cache,
+                       const dealii::TrilinosWrappers::MPI::Vector &d) const;
+
+    /// Minimum J/J_ref over the mesh at the current level, and where.
+    std::pair<double, dealii::Point<dim>>
+    minimum_jacobian_ratio() const;
+
+    const SceneContext<dim> &context;
+    MeshMotionParameters     params;
+
+    std::unique_ptr<dealii::FESystem<dim>> fe;
+    dealii::DoFHandler<dim>                dofs;
+    dealii::IndexSet                       owned, relevant;
+    dealii::AffineConstraints<double>      hanging, homogeneous, constraints;
+
+    std::unique_ptr<dealii::MappingQ<dim>>      mapping_q;
+    std::unique_ptr<dealii::MappingQCache<dim>> reference;
+    std::unique_ptr<dealii::MappingQCache<dim>> current_mapping;
+    std::unique_ptr<dealii::MappingQCache<dim>> step_mapping;
+
+    std::unique_ptr<Expression<dim>> prescribed;
+    std::map<dealii::types::boundary_id, std::unique_ptr<Expression<dim>>>
+                                            boundary_data;
+    std::set<dealii::types::boundary_id>    slide_ids;
+    std::unique_ptr<ElasticMeshSolver<dim>> elastic;
+
+    // owned
+    dealii::TrilinosWrappers::MPI::Vector d_old, d_new, v_old, v_new, work;
+    // ghosted
+    dealii::TrilinosWrappers::MPI::Vector d_current, v_current, d_step,
+      v_step;
+
+    unsigned long              geometry_version = 0;
+    double                     current_min_ratio = 1;
+    unsigned long              linear_iterations = 0;
+    double                     solve_time        = 0;
+    std::unique_ptr<FieldOutput<dim>> output;
+  };
+} // namespace valvefsi
+
+#endif

@@ -1,0 +1,190 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/fe_values_extractors.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparsity_tools.h>
+
+#include <valvefsi/mesh_motion/elastic_mesh_solver.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace valvefsi
+{
+  template <int dim>
+  ElasticMeshSolver<dim>::ElasticMeshSolver(
+    const dealii::DoFHandler<dim> &dof_handler,
+    const dealii::Mapping<dim>    &reference_mapping,
+    const Parameters              &params,
+    MPI_Comm                       comm)
+    : dof_handler(dof_handler)
+    , mapping(reference_mapping)
+    , params(params)
+    , comm(comm)
+  {}
+
+
+
+  template <int dim>
+  void
+  ElasticMeshSolver<dim>::setup(
+    const dealii::IndexSet                  &owned,
+    const dealii::IndexSet                  &relevant,
+    const dealii::AffineConstraints<double> &hanging,
+    const dealii::AffineConstraints<double> &homogeneous)
+  {
+    dealii::Timer                  timer;
+    dealii::DynamicSparsityPattern dsp(relevant);
+    dealii::DoFTools::make_sparsity_pattern(dof_handler, dsp, hanging, true);
+    dealii::SparsityTools::distribute_sparsity_pattern(dsp,
+                                                       owned,
+                                                       comm,
+                                                       relevant);
+    full_matrix.reinit(owned, owned, dsp, comm);
+    matrix.reinit(owned, owned, dsp, comm);
+    rhs.reinit(owned, comm);
+    increment.reinit(owned, comm);
+
+    const auto        &fe = dof_handler.get_fe();
+    const unsigned int k  = fe.degree;
+    dealii::QGauss<dim> quadrature(k + 1);
+    dealii::FEValues<dim> fe_values(mapping,
+                                    fe,
+                                    quadrature,
+                                    dealii::update_gradients |
+                                      dealii::update_JxW_values);
+    const dealii::FEValuesExtractors::Vector displacement(0);
+
+    // J0: the mean Jacobian determinant (the scale of s(x) is arbitrary;
+    // this keeps the matrix entries of order one).
+    double sum_j = 0, count = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              sum_j += fe_values.JxW(q) / quadrature.weight(q);
+              count += 1;
+            }
+        }
+    sum_j           = dealii::Utilities::MPI::sum(sum_j, comm);
+    count           = dealii::Utilities::MPI::sum(count, comm);
+    const double j0 = sum_j / std::max(count, 1.0);
+
+    const double nu     = params.poisson_ratio;
+    const double mu     = 1.0;
+    const double lambda = 2.0 * mu * nu / (1.0 - 2.0 * nu);
+
+    const unsigned int                           n = fe.n_dofs_per_cell();
+    dealii::FullMatrix<double>                   local(n, n);
+    dealii::Vector<double>                       local_rhs(n);
+    std::vector<dealii::types::global_dof_index> dofs(n);
+    std::vector<dealii::SymmetricTensor<2, dim>> eps(n);
+    std::vector<double>                          div(n);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          local = 0;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              const double j = fe_values.JxW(q) / quadrature.weight(q);
+              const double s =
+                std::pow(j0 / j, params.stiffening_exponent) * fe_values.JxW(q);
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  eps[i] = fe_values[displacement].symmetric_gradient(i, q);
+                  div[i] = fe_values[displacement].divergence(i, q);
+                }
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int l = 0; l <= i; ++l)
+                  {
+                    const double v =
+                      s * (2.0 * mu * (eps[i] * eps[l]) + lambda * div[i] * div[l]);
+                    local(i, l) += v;
+                    if (l != i)
+                      local(l, i) += v;
+                  }
+            }
+          cell->get_dof_indices(dofs);
+          hanging.distribute_local_to_global(local, dofs, full_matrix);
+          homogeneous.distribute_local_to_global(local, dofs, matrix);
+        }
+    full_matrix.compress(dealii::VectorOperation::add);
+    matrix.compress(dealii::VectorOperation::add);
+
+    dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
+    data.elliptic              = true;
+    data.higher_order_elements = k > 1;
+    data.smoother_sweeps       = 2;
+    data.aggregation_threshold = 0.02;
+    std::vector<std::vector<bool>> modes;
+    dealii::DoFTools::extract_constant_modes(dof_handler,
+                                             dealii::ComponentMask(dim, true),
+                                             modes);
+    data.constant_modes = modes;
+    amg.initialize(matrix, data);
+    setup_time += timer.wall_time();
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  ElasticMeshSolver<dim>::solve(
+    const dealii::AffineConstraints<double> &constraints,
+    const dealii::AffineConstraints<double> &homogeneous,
+    dealii::TrilinosWrappers::MPI::Vector   &x)
+  {
+    dealii::Timer timer;
+    // x = boundary data (zero elsewhere), then solve K0 dx = -K x on the
+    // unconstrained DoFs.
+    x = 0;
+    constraints.distribute(x);
+    full_matrix.vmult(rhs, x);
+    rhs *= -1.0;
+    for (const auto i : rhs.locally_owned_elements())
+      if (homogeneous.is_constrained(i))
+        rhs[i] = 0;
+    rhs.compress(dealii::VectorOperation::insert);
+    const double norm = rhs.l2_norm();
+    unsigned int its  = 0;
+    if (norm > 0)
+      {
+        dealii::SolverControl control(params.max_iterations,
+                                      params.tolerance * norm,
+                                      false,
+                                      false);
+        dealii::SolverCG<dealii::TrilinosWrappers::MPI::Vector> cg(control);
+        increment = 0;
+        try
+          {
+            cg.solve(matrix, increment, rhs, amg);
+          }
+        catch (const dealii::SolverControl::NoConvergence &e)
+          {
+            std::ostringstream m;
+            m << "the mesh-motion CG solver did not converge in "
+              << e.last_step << " iterations (residual " << e.last_residual
+              << ")";
+            throw std::runtime_error(m.str());
+          }
+        its = control.last_step();
+        homogeneous.set_zero(increment);
+        x += increment;
+      }
+    constraints.distribute(x);
+    solve_time += timer.wall_time();
+    return its;
+  }
+
+
+
+  template class ElasticMeshSolver<2>;
+  template class ElasticMeshSolver<3>;
+} // namespace valvefsi

@@ -1,0 +1,666 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/thread_local_storage.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/fe_values_extractors.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <valvefsi/core/input_error.h>
+#include <valvefsi/mesh_motion/mesh_motion_component.h>
+
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace valvefsi
+{
+  void
+  MeshMotionParameters::declare_parameters(dealii::ParameterHandler &prm,
+                                           const InputFile          &input,
+                                           const unsigned int        dim)
+  {
+    using namespace dealii::Patterns;
+    prm.enter_subsection("Mesh motion");
+    prm.declare_entry(
+      "Method",
+      "elastic",
+      Selection("elastic|prescribed"),
+      "'elastic': the mesh displacement solves a fictitious linear-elastic "
+      "problem with Jacobian-based stiffening and the data of Boundary "
+      "conditions; 'prescribed': the displacement is the field "
+      "Displacement (verification).");
+    prm.declare_entry(
+      "Displacement",
+      zero_expression(dim),
+      Anything(),
+      "Prescribed mesh displacement d(x, t) for Method = prescribed: a "
+      "muParser expression per component (';'-separated) of the undeformed "
+      "coordinates x, y(, z) and t.");
+    prm.declare_entry("Degree",
+                      "0",
+                      Integer(0, 4),
+                      "Polynomial degree of the displacement field and of "
+                      "the moving mapping; 0: Fluid/Degree (the mesh "
+                      "velocity then lives in the fluid's velocity space).");
+    prm.declare_entry(
+      "Stiffening exponent",
+      "1",
+      Double(0),
+      "chi of the Jacobian-based stiffening (J0/J)^chi of the elastic "
+      "problem (Johnson & Tezduyar 1994): small cells become stiffer and "
+      "deform less. 0: none.");
+    prm.declare_entry("Poisson ratio",
+                      "0.3",
+                      Double(-0.99, 0.49),
+                      "Poisson ratio of the fictitious elastic material.");
+    prm.declare_entry(
+      "Minimum Jacobian ratio",
+      "0.05",
+      Double(0),
+      "The run stops (status 'diverged', last good state written) when "
+      "some cell's Jacobian determinant falls below this fraction of its "
+      "undeformed value, before the cell inverts.");
+    prm.declare_entry(
+      "Mesh velocity level",
+      "alpha_m",
+      Selection("alpha_m|alpha_f"),
+      "Time level of the mesh velocity in the fluid residual, which is "
+      "evaluated on the configuration d_{n+alpha_f}: 'alpha_m' (v_{n+alpha_m}, "
+      "second order in time) or 'alpha_f' (v_{n+alpha_f}, first order unless "
+      "alpha_m = alpha_f); see doc/design.md.");
+    prm.declare_entry("Solver tolerance",
+                      "1e-10",
+                      Double(0),
+                      "Relative tolerance of the CG solver of the elastic "
+                      "problem.");
+    prm.enter_subsection("Boundary conditions");
+    auto names = boundary_names_in(input.lookup("Geometry/Boundary names", ""));
+    if (names.empty())
+      names.push_back("<boundary name>");
+    for (const auto &name : names)
+      {
+        prm.enter_subsection(name);
+        prm.declare_entry(
+          "Type",
+          "fixed",
+          Selection("fixed|displacement|slide|free"),
+          "Mesh-motion condition of this boundary for Method = elastic: "
+          "'fixed' (d = 0), 'displacement' (d = Displacement), 'slide' (zero "
+          "normal displacement, free in the tangential directions, e.g. "
+          "inlet and outlet planes), 'free' (zero traction).");
+        prm.declare_entry("Displacement",
+                          zero_expression(dim),
+                          Anything(),
+                          "Boundary displacement for Type = displacement: "
+                          "expression of the undeformed x, y(, z) and t.");
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  MeshMotionParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                         const BoundaryNames      &names)
+  {
+    prm.enter_subsection("Mesh motion");
+    method                          = prm.get("Method");
+    displacement                    = prm.get("Displacement");
+    degree                          = prm.get_integer("Degree");
+    elastic.stiffening_exponent     = prm.get_double("Stiffening exponent");
+    elastic.poisson_ratio           = prm.get_double("Poisson ratio");
+    elastic.tolerance               = prm.get_double("Solver tolerance");
+    minimum_jacobian_ratio          = prm.get_double("Minimum Jacobian ratio");
+    velocity_level                  = prm.get("Mesh velocity level");
+    prm.enter_subsection("Boundary conditions");
+    for (const auto &name : names.names())
+      {
+        prm.enter_subsection(name);
+        boundaries[name].type         = prm.get("Type");
+        boundaries[name].displacement = prm.get("Displacement");
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+
+
+  template <int dim>
+  MeshMotionComponent<dim>::MeshMotionComponent(
+    const SceneContext<dim> &context)
+    : context(context)
+    , dofs(context.triangulation)
+  {}
+
+
+
+  template <int dim>
+  void
+  MeshMotionComponent<dim>::declare_parameters(dealii::ParameterHandler &prm,
+                                               const InputFile          &input)
+  {
+    MeshMotionParameters::declare_parameters(prm, input, dim);
+  }
+
+
+
+  template <int dim>
+  std::string
+  MeshMotionComponent<dim>::name() const
+  {
+    return "mesh motion";
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  MeshMotionComponent<dim>::order() const
+  {
+    // Driven by prescribed data: move the mesh before the fluid's step.
+    return 0;
+  }
+
+
+
+  template <int dim>
+  void
+  MeshMotionComponent<dim>::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    params.parse_parameters(prm, context.boundary_names);
+    if (params.degree == 0)
+      {
+        prm.enter_subsection("Fluid");
+        params.degree = prm.get_integer("Degree");
+        prm.leave_subsection();
+      }
+    const std::string section = "Mesh motion";
+    if (params.method == "prescribed")
+      prescribed = std::make_unique<Expression<dim>>(
+        params.displacement, dim, context.constants, section, "Displacement");
+    else
+      for (const auto &b : params.boundaries)
+        {
+          const std::string bsection =
+            section + "/Boundary conditions/" + b.first;
+          const auto ids =
+            context.boundary_names.ids(b.first, bsection, "Type");
+          for (const auto id : ids)
+            {
+              if (b.second.type == "fixed")
+                boundary_data[id] = std::make_unique<Expression<dim>>(
+                  zero_expression(dim),
+                  dim,
+                  context.constants,
+                  bsection,
+                  "Displacement");
+              else if (b.second.type == "displacement")
+                boundary_data[id] =
+                  std::make_unique<Expression<dim>>(b.second.displacement,
+                                                    dim,
+                                                    context.constants,
+                                                    bsection,
+                                                    "Displacement");
+              else if (b.second.type == "slide")
+                slide_ids.insert(id);
+            }
+        }
+  }
+
+
+
+  template <int dim>
+  void
+  MeshMotionComponent<dim>::setup()
+  {
+    dealii::TimerOutput::Scope scope(context.timer, "mesh motion: setup");
+    const MPI_Comm             comm = context.mpi_communicator;
+    fe = std::make_unique<dealii::FESystem<dim>>(
+      dealii::FE_Q<dim>(params.degree), dim);
+    dofs.distribute_dofs(*fe);
+    owned    = dofs.locally_owned_dofs();
+    relevant = dealii::DoFTools::extract_locally_relevant_dofs(dofs);
+
+    mapping_q = std::make_unique<dealii::MappingQ<dim>>(params.degree);
+    reference = std::make_unique<dealii::MappingQCache<dim>>(params.degree);
+    reference->initialize(*mapping_q, context.triangulation);
+    // The moving mappings have degree >= 2 even for Q1: deal.II 9.4's
+    // FEValues takes cells that are translations of each other in the
+    // undeformed mesh to be similar under a degree-1 MappingQCache and
+    // reuses their Jacobians, which is wrong once the mesh moves (a Q1
+    // displacement is represented exactly by a Q2 mapping).
+    const unsigned int moving_degree = std::max(2U, params.degree);
+    current_mapping = std::make_unique<dealii::MappingQCache<dim>>(moving_degree);
+    step_mapping    = std::make_unique<dealii::MappingQCache<dim>>(moving_degree);
+
+    hanging.clear();
+    hanging.reinit(relevant);
+    dealii::DoFTools::make_hanging_node_constraints(dofs, hanging);
+    hanging.close();
+
+    homogeneous.clear();
+    homogeneous.reinit(relevant);
+    homogeneous.merge(hanging);
+    if (!prescribed)
+      {
+        for (const auto &b : boundary_data)
+          dealii::VectorTools::interpolate_boundary_values(
+            *reference,
+            dofs,
+            b.first,
+            dealii::Functions::ZeroFunction<dim>(dim),
+            homogeneous);
+        if (!slide_ids.empty())
+          dealii::VectorTools::compute_no_normal_flux_constraints(
+            dofs, 0, slide_ids, homogeneous, *reference);
+      }
+    homogeneous.close();
+
+    for (auto *v : {&d_old, &d_new, &v_old, &v_new, &work})
+      v->reinit(owned, comm);
+    for (auto *v : {&d_current, &v_current, &d_step, &v_step})
+      v->reinit(owned, relevant, comm);
+
+    if (!prescribed)
+      {
+        elastic = std::make_unique<ElasticMeshSolver<dim>>(
+          dofs, *reference, params.elastic, comm);
+        elastic->setup(owned, relevant, hanging, homogeneous);
+      }
+    output = std::make_unique<FieldOutput<dim>>(context.output_directory,
+                                                "mesh",
+                                                context.output_format,
+                                                comm);
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  MeshMotionComponent<dim>::compute_displacement(
+    const double                           t,
+    dealii::TrilinosWrappers::MPI::Vector &d)
+  {
+    if (prescribed)
+      {
+        prescribed->function().set_time(t);
+        dealii::VectorTools::interpolate(*reference,
+                                         dofs,
+                                         prescribed->function(),
+                                         d);
+        hanging.distribute(d);
+        return 0;
+      }
+    constraints.clear();
+    constraints.reinit(relevant);
+    constraints.merge(hanging);
+    for (const auto &b : boundary_data)
+      {
+        b.second->function().set_time(t);
+        dealii::VectorTools::interpolate_boundary_values(
+          *reference, dofs, b.first, b.second->function(), constraints);
+      }
+    if (!slide_ids.empty())
+      dealii::VectorTools::compute_no_normal_flux_constraints(
+        dofs, 0, slide_ids, constraints, *reference);
+    constraints.close();
+    return elastic->solve(constraints, homogeneous, d);
+  }
+
+
+
+  template <int dim>
+  void
+  MeshMotionComponent<dim>::update_geometry(const TimeStepInfo *step)
+  {
+    d_current = d_new;
+    v_current = v_new;
+    if (step == nullptr)
+      {
+        d_step = d_new;
+        v_step = v_new;
+      }
+    else
+      {
+        const double af = step->scheme.alpha_f;
+        const double av = params.velocity_level == "alpha_m" ?
+                            step->scheme.alpha_m :
+                            step->scheme.alpha_f;
+        work.equ(1.0 - af, d_old);
+        work.add(af, d_new);
+        d_step = work;
+        work.equ(1.0 - av, v_old);
+        work.add(av, v_new);
+        v_step = work;
+      }
+    initialize_mapping(*current_mapping, d_current);
+    initialize_mapping(*step_mapping, d_step);
+    ++geometry_version;
+  }
+
+
+
+  template <int dim>
+  void
+  MeshMotionComponent<dim>::initialize_mapping(
+    dealii::MappingQCache<dim>                  &cache,
+    const dealii::TrilinosWrappers::MPI::Vector &d) const
+  {
+    // The support points of MappingQ(m) are those of FE_Q(m) in its
+    // hierarchic order (Gauss-Lobatto points): the undeformed position plus
+    // the displacement there.
+    const dealii::FE_Q<dim>       points_fe(cache.get_degree());
+    const dealii::Quadrature<dim> points(points_fe.get_unit_support_points());
+    dealii::Threads::ThreadLocalStorage<
+      std::unique_ptr<dealii::FEValues<dim>>>
+      storage;
+    const dealii::FEValuesExtractors::Vector displacement(0);
+    cache.initialize(
+      context.triangulation,
+      [&](const typename dealii::Triangulation<dim>::cell_iterator &cell) {
+        auto &fv = storage.get();
+        if (!fv)
+          fv = std::make_unique<dealii::FEValues<dim>>(
+            *mapping_q,
+            *fe,
+            points,
+            dealii::update_values | dealii::update_quadrature_points);
+        const typename dealii::DoFHandler<dim>::cell_iterator dof_cell(
+          &context.triangulation, cell->level(), cell->index(), &dofs);
+        fv->reinit(dof_cell);
+        std::vector<dealii::Tensor<1, dim>> values(points.size());
+        (*fv)[displacement].get_function_values(d, values);
+        std::vector<dealii::Point<dim>> result(points.size());
+        for (unsigned int q = 0; q < points.size(); ++q)
+          result[q] = fv->quadrature_point(q) + values[q];
+        return result;
+      });
+  }
+
+
+
+  template <int dim>
+  void
+  MeshMotionComponent<dim>::initialize(const double t0)
+  {
+    dealii::TimerOutput::Scope scope(context.timer, "mesh motion: solve");
+    compute_displacement(t0, d_new);
+    // v_0 = dd/dt(t0) by a central difference of the data (the problem is
+    // linear in the data); the step is small against any time scale the
+    // time step resolves.
+    const double eps =
+      1e-3 * (context.time.time_step > 0 ? context.time.time_step : 1.0);
+    compute_displacement(t0 + eps, v_new);
+    compute_displacement(t0 - eps, work);
+    v_new -= work;
+    v_new *= 0.5 / eps;
+    if (context.time.mode == TimeParameters::Mode::steady)
+      v_new = 0;
+    d_old = d_new;
+    v_old = v_new;
+    update_geometry(nullptr);
+    current_min_ratio = minimum_jacobian_ratio().first;
+    check_input(current_min_ratio > params.minimum_jacobian_ratio,
+                "Mesh motion",
+                "Displacement",
+                "the initial mesh displacement leaves a cell with Jacobian "
+                "ratio " +
+                  std::to_string(current_min_ratio) +
+                  ", below Minimum Jacobian ratio.");
+  }
+
+
+
+  template <int dim>
+  SolveReport
+  MeshMotionComponent<dim>::solve_steady()
+  {
+    return SolveReport();
+  }
+
+
+
+  template <int dim>
+  SolveReport
+  MeshMotionComponent<dim>::predict(const TimeStepInfo &step)
+  {
+    SolveReport                report;
+    dealii::TimerOutput::Scope scope(context.timer, "mesh motion: solve");
+    dealii::Timer              timer;
+    report.linear_iterations = compute_displacement(step.t_new, d_new);
+    linear_iterations += report.linear_iterations;
+    // v_{n+1} = (d_{n+1} - d_n) / (gamma dt) - (1 - gamma) / gamma v_n
+    const double gamma = step.scheme.gamma;
+    v_new              = d_new;
+    v_new -= d_old;
+    v_new *= 1.0 / (gamma * step.dt);
+    v_new.add(-(1.0 - gamma) / gamma, v_old);
+    update_geometry(&step);
+    const auto worst  = minimum_jacobian_ratio();
+    current_min_ratio = worst.first;
+    solve_time += timer.wall_time();
+    if (!(worst.first > params.minimum_jacobian_ratio))
+      {
+        std::ostringstream m;
+        m << "the mesh motion would leave the cell near (" << worst.second
+          << ") with a Jacobian ratio J/J_ref = " << worst.first
+          << " at t = " << step.t_new << ", below Mesh motion/Minimum "
+          << "Jacobian ratio = " << params.minimum_jacobian_ratio
+          << " (the cell is about to invert; reduce the displacement or "
+             "refine the mesh there)";
+        report.converged = false;
+        report.diverged  = true;
+        report.accepted  = false;
+        report.message   = m.str();
+      }
+    return report;
+  }
+
+
+
+  template <int dim>
+  SolveReport
+  MeshMotionComponent<dim>::solve_step(const TimeStepInfo &)
+  {
+    // The mesh moves by prescribed data only: predict() did the work.
+    return SolveReport();
+  }
+
+
+
+  template <int dim>
+  void
+  MeshMotionComponent<dim>::accept_step(const TimeStepInfo &)
+  {
+    d_old = d_new;
+    v_old = v_new;
+  }
+
+
+
+  template <int dim>
+  std::pair<double, dealii::Point<dim>>
+  MeshMotionComponent<dim>::minimum_jacobian_ratio() const
+  {
+    // Gauss points and the vertices (where a cell inverts first).
+    const dealii::QGauss<dim>     gauss(params.degree + 1);
+    const dealii::QGaussLobatto<dim> lobatto(2);
+    std::vector<dealii::Point<dim>> points(gauss.get_points());
+    points.insert(points.end(),
+                  lobatto.get_points().begin(),
+                  lobatto.get_points().end());
+    const dealii::Quadrature<dim> quadrature(points);
+    dealii::FEValues<dim>         ref(*reference,
+                              *fe,
+                              quadrature,
+                              dealii::update_jacobians);
+    dealii::FEValues<dim>         cur(*current_mapping,
+                              *fe,
+                              quadrature,
+                              dealii::update_jacobians |
+                                dealii::update_quadrature_points);
+    double             worst = std::numeric_limits<double>::max();
+    dealii::Point<dim> where;
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          ref.reinit(cell);
+          cur.reinit(cell);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              const double r =
+                cur.jacobian(q).determinant() / ref.jacobian(q).determinant();
+              if (r < worst)
+                {
+                  worst = r;
+                  where = cur.quadrature_point(q);
+                }
+            }
+        }
+    // the location of the global minimum
+    const auto all = dealii::Utilities::MPI::all_gather(
+      context.mpi_communicator, std::make_pair(worst, where));
+    auto best = all[0];
+    for (const auto &a : all)
+      if (a.first < best.first)
+        best = a;
+    return best;
+  }
+
+
+
+  template <int dim>
+  FunctionalValues
+  MeshMotionComponent<dim>::functionals(const TimeStepInfo &)
+  {
+    // Volume and its rate int div v dx = int v.n ds of the configuration
+    // at t_{n+1}.
+    const dealii::QGauss<dim>                 quadrature(params.degree + 1);
+    dealii::FEValues<dim>                     fv(*current_mapping,
+                             *fe,
+                             quadrature,
+                             dealii::update_gradients |
+                               dealii::update_JxW_values);
+    const dealii::FEValuesExtractors::Vector  displacement(0);
+    std::vector<double>                       div(quadrature.size());
+    double                                    volume = 0, rate = 0;
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fv.reinit(cell);
+          fv[displacement].get_function_divergences(v_current, div);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              volume += fv.JxW(q);
+              rate += div[q] * fv.JxW(q);
+            }
+        }
+    volume = dealii::Utilities::MPI::sum(volume, context.mpi_communicator);
+    rate   = dealii::Utilities::MPI::sum(rate, context.mpi_communicator);
+    return {{"min_J", current_min_ratio},
+            {"volume", volume},
+            {"dV_dt", rate}};
+  }
+
+
+
+  template <int dim>
+  void
+  MeshMotionComponent<dim>::write_output(const unsigned int output_index,
+                                         const double       time,
+                                         const std::string &suffix)
+  {
+    dealii::TimerOutput::Scope scope(context.timer, "mesh motion: output");
+    output->write(*current_mapping,
+                  dofs,
+                  d_current,
+                  std::vector<std::string>(dim, "mesh_displacement"),
+                  output_index,
+                  time,
+                  suffix);
+  }
+
+
+
+  template <int dim>
+  std::map<std::string, unsigned long long>
+  MeshMotionComponent<dim>::n_dofs() const
+  {
+    return {{"mesh motion", dofs.n_dofs()}};
+  }
+
+
+
+  template <int dim>
+  std::map<std::string, double>
+  MeshMotionComponent<dim>::phase_times() const
+  {
+    return {{"mesh motion", solve_time},
+            {"mesh motion setup",
+             elastic ? elastic->setup_time : 0.0}};
+  }
+
+
+
+  template <int dim>
+  const dealii::DoFHandler<dim> &
+  MeshMotionComponent<dim>::displacement_dof_handler() const
+  {
+    return dofs;
+  }
+
+  template <int dim>
+  const dealii::Mapping<dim> &
+  MeshMotionComponent<dim>::mapping(
+    const typename MeshKinematics<dim>::Level level) const
+  {
+    return level == MeshKinematics<dim>::Level::current ? *current_mapping :
+                                                          *step_mapping;
+  }
+
+  template <int dim>
+  const dealii::Mapping<dim> &
+  MeshMotionComponent<dim>::reference_mapping() const
+  {
+    return *reference;
+  }
+
+  template <int dim>
+  const dealii::TrilinosWrappers::MPI::Vector &
+  MeshMotionComponent<dim>::displacement(
+    const typename MeshKinematics<dim>::Level level) const
+  {
+    return level == MeshKinematics<dim>::Level::current ? d_current : d_step;
+  }
+
+  template <int dim>
+  const dealii::TrilinosWrappers::MPI::Vector &
+  MeshMotionComponent<dim>::velocity(
+    const typename MeshKinematics<dim>::Level level) const
+  {
+    return level == MeshKinematics<dim>::Level::current ? v_current : v_step;
+  }
+
+  template <int dim>
+  unsigned long
+  MeshMotionComponent<dim>::version() const
+  {
+    return geometry_version;
+  }
+
+
+
+  template class MeshMotionComponent<2>;
+  template class MeshMotionComponent<3>;
+
+  VALVEFSI_REGISTER_COMPONENT(
+    MeshMotionComponent,
+    "mesh motion",
+    "moves the mesh: a prescribed displacement field or a fictitious "
+    "linear-elastic problem with Jacobian-based stiffening driven by "
+    "boundary displacements (subsection Mesh motion).")
+} // namespace valvefsi
