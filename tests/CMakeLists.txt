@@ -42,3 +42,4 @@ foreach(src ${UNIT_SOURCES})
 endforeach()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/fluid.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cardiovascular.cmake)

@@ -2,8 +2,6 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
-#include <algorithm>
-
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/core/json_writer.h>
 #include <valvefsi/core/simulation.h>
@@ -11,6 +9,7 @@
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -489,8 +488,8 @@ namespace valvefsi
                 step.dt     = step.t_new - step.t_old;
                 step.scheme = scheme;
                 step.final  = n == n_steps || n == time_params.max_steps;
-                SolveReport  failed;
-                bool         ok     = true;
+                SolveReport failed;
+                bool        ok = true;
                 for (auto &c : components)
                   {
                     const auto r = c->predict(step);
@@ -530,6 +529,8 @@ namespace valvefsi
                     pout << "valvefsi: " << message
                          << "; writing the last good state (t = "
                          << current_time << ")" << std::endl;
+                    for (auto &c : components)
+                      c->reject_step();
                     if (scene.output_format != "none")
                       for (auto &c : components)
                         c->write_output(output_index,

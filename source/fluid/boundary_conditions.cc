@@ -307,12 +307,12 @@ namespace valvefsi
       parse_parameters(dealii::ParameterHandler       &prm,
                        const BoundaryConditionContext &context) override
       {
-        traction = std::make_unique<Expression<dim>>(prm.get("Traction"),
+        traction        = std::make_unique<Expression<dim>>(prm.get("Traction"),
                                                      dim,
                                                      *context.constants,
                                                      context.section,
                                                      "Traction");
-        pressure = std::make_unique<Expression<dim>>(prm.get("Pressure"),
+        pressure        = std::make_unique<Expression<dim>>(prm.get("Pressure"),
                                                      1,
                                                      *context.constants,
                                                      context.section,
@@ -479,11 +479,11 @@ namespace valvefsi
       parse_parameters(dealii::ParameterHandler       &prm,
                        const BoundaryConditionContext &context) override
       {
-        r_p  = prm.get_double("Proximal resistance");
-        cap  = prm.get_double("Capacitance");
-        r_d  = prm.get_double("Distal resistance");
-        p_d  = prm.get_double("Distal pressure");
-        p_c  = prm.get_double("Initial capacitor pressure");
+        r_p             = prm.get_double("Proximal resistance");
+        cap             = prm.get_double("Capacitance");
+        r_d             = prm.get_double("Distal resistance");
+        p_d             = prm.get_double("Distal pressure");
+        p_c             = prm.get_double("Initial capacitor pressure");
         tangential_zero = prm.get("Tangential velocity") == "zero";
         check_input(cap > 0,
                     context.section,
@@ -531,8 +531,9 @@ namespace valvefsi
         const double dt = step.dt;
         denominator     = cap * g.alpha_m + g.alpha_f * dt * g.gamma / r_d;
         // x(Q) = (Q - x0_num) / denominator
-        x0_num = (p_c + g.alpha_f * dt * (1.0 - g.gamma) * p_c_rate - p_d) / r_d +
-                 cap * (1.0 - g.alpha_m) * p_c_rate;
+        x0_num =
+          (p_c + g.alpha_f * dt * (1.0 - g.gamma) * p_c_rate - p_d) / r_d +
+          cap * (1.0 - g.alpha_m) * p_c_rate;
       }
 
       void
@@ -576,8 +577,8 @@ namespace valvefsi
                           LocalSystem<dim>         &local,
                           const bool) const override
       {
-        const double p  = flow_rate_pressure();
-        const auto  &N  = *d.N;
+        const double p = flow_rate_pressure();
+        const auto  &N = *d.N;
         for (unsigned int a = 0; a < local.n_s; ++a)
           for (unsigned int i = 0; i < dim; ++i)
             local.res(i, a) += N[a] * p * d.normal[i] * d.JxW;
@@ -597,8 +598,8 @@ namespace valvefsi
           return p_d + r_d * flow_rate;
         const auto  &g = step.scheme;
         const double x = (flow_rate - x0_num) / denominator;
-        return p_c + g.alpha_f * step.dt *
-                       (p_c_rate + g.gamma * (x - p_c_rate));
+        return p_c +
+               g.alpha_f * step.dt * (p_c_rate + g.gamma * (x - p_c_rate));
       }
 
       double       r_p = 0, cap = 1, r_d = 1, p_d = 0;
@@ -868,10 +869,7 @@ namespace valvefsi
                       Double(0),
                       "R of 'resistance' (pressure per flow rate, e.g. "
                       "dyn s/cm^5; the paper: 70).");
-    prm.declare_entry("Proximal resistance",
-                      "0",
-                      Double(0),
-                      "R_p of 'rcr'.");
+    prm.declare_entry("Proximal resistance", "0", Double(0), "R_p of 'rcr'.");
     prm.declare_entry("Capacitance", "1", Double(0), "C of 'rcr'.");
     prm.declare_entry("Distal resistance", "1", Double(0), "R_d of 'rcr'.");
     prm.declare_entry("Distal pressure",

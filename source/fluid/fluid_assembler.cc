@@ -121,9 +121,9 @@ namespace valvefsi
       *matrix = 0;
     residual = 0;
 
-    const auto        &fe  = dof_handler.get_fe();
-    const unsigned int n_s = fe_scalar.n_dofs_per_cell();
-    const unsigned int n_q = cell_quadrature.size();
+    const auto                 &fe  = dof_handler.get_fe();
+    const unsigned int          n_s = fe_scalar.n_dofs_per_cell();
+    const unsigned int          n_q = cell_quadrature.size();
     const dealii::Mapping<dim> &mapping =
       options.mapping != nullptr ? *options.mapping : this->mapping;
 
@@ -603,9 +603,9 @@ namespace valvefsi
             r.derivative = 0;
           }
       }
-    const auto        &fe = dof_handler.get_fe();
-    const unsigned int n  = fe.n_dofs_per_cell();
-    dealii::FEFaceValues<dim> fv(mapping,
+    const auto                                  &fe = dof_handler.get_fe();
+    const unsigned int                           n  = fe.n_dofs_per_cell();
+    dealii::FEFaceValues<dim>                    fv(mapping,
                                  fe,
                                  face_quadrature,
                                  dealii::update_values |
@@ -628,8 +628,7 @@ namespace valvefsi
               fv.reinit(cell, f);
               fv[velocities].get_function_values(*fields.state, u);
               if (fields.mesh_velocity != nullptr)
-                fv[velocities].get_function_values(*fields.mesh_velocity,
-                                                   uhat);
+                fv[velocities].get_function_values(*fields.mesh_velocity, uhat);
               double q_sum = 0;
               for (unsigned int q = 0; q < face_quadrature.size(); ++q)
                 q_sum += ((u[q] - (fields.mesh_velocity != nullptr ?
@@ -652,8 +651,7 @@ namespace valvefsi
             }
     for (auto &r : result)
       {
-        r.second.flow_rate =
-          dealii::Utilities::MPI::sum(sums[r.first], comm);
+        r.second.flow_rate = dealii::Utilities::MPI::sum(sums[r.first], comm);
         if (with_derivative)
           r.second.derivative.compress(dealii::VectorOperation::add);
       }

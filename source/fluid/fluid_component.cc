@@ -108,11 +108,10 @@ namespace valvefsi
   {
     if (kinematics != nullptr)
       {
-        geometry.reference  = &kinematics->reference_mapping();
-        geometry.current    = &kinematics->mapping(
-          MeshKinematics<dim>::Level::current);
-        geometry.step       = &kinematics->mapping(
-          MeshKinematics<dim>::Level::step);
+        geometry.reference = &kinematics->reference_mapping();
+        geometry.current =
+          &kinematics->mapping(MeshKinematics<dim>::Level::current);
+        geometry.step = &kinematics->mapping(MeshKinematics<dim>::Level::step);
         geometry.kinematics = kinematics;
       }
     else

@@ -1,8 +1,8 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/full_matrix.h>
-#include <deal.II/lac/vector.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/vector.h>
 
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/fluid/fluid_linear_solver.h>
@@ -161,7 +161,7 @@ namespace valvefsi
     /// matrix + sum_j c_j v_j v_j^T
     struct LowRankOperator
     {
-      const dealii::TrilinosWrappers::SparseMatrix         &matrix;
+      const dealii::TrilinosWrappers::SparseMatrix      &matrix;
       const std::vector<FluidLinearSolver::LowRankTerm> &terms;
 
       void
@@ -345,7 +345,7 @@ namespace valvefsi
   FluidLinearSolver::iterate(const dealii::TrilinosWrappers::SparseMatrix &A,
                              dealii::TrilinosWrappers::MPI::Vector        &x,
                              const dealii::TrilinosWrappers::MPI::Vector  &b,
-                             const unsigned int max_iterations,
+                             const unsigned int              max_iterations,
                              const std::vector<LowRankTerm> &low_rank)
   {
     Result        result;
@@ -386,8 +386,8 @@ namespace valvefsi
   FluidLinearSolver::solve(const dealii::TrilinosWrappers::SparseMatrix &A,
                            dealii::TrilinosWrappers::MPI::Vector        &x,
                            const dealii::TrilinosWrappers::MPI::Vector  &b,
-                           const bool   new_step,
-                           const double tolerance,
+                           const bool                      new_step,
+                           const double                    tolerance,
                            const std::vector<LowRankTerm> &low_rank)
   {
     relative_tolerance = tolerance;

@@ -406,9 +406,9 @@ namespace valvefsi
               const auto l = owned.index_within_set(local[q]);
               if (done[l] || uhat[q].norm() == 0)
                 continue;
-              done[l]            = true;
-              const double     s = 1e-4 * h / uhat[q].norm();
-              const auto      &x = fv.quadrature_point(q);
+              done[l]        = true;
+              const double s = 1e-4 * h / uhat[q].norm();
+              const auto  &x = fv.quadrature_point(q);
               old_rate[local[q]] +=
                 (initial_velocity.value(x + s * uhat[q], ci.first) -
                  initial_velocity.value(x - s * uhat[q], ci.first)) /
@@ -765,8 +765,8 @@ namespace valvefsi
   {
     typename FluidAssembler<dim>::Fields  fields;
     typename FluidAssembler<dim>::Options options;
-    fields.state        = &output_state;
-    fields.rate         = dt > 0 ? &output_rate : nullptr;
+    fields.state = &output_state;
+    fields.rate  = dt > 0 ? &output_rate : nullptr;
     fields.mesh_velocity =
       geometry.kinematics != nullptr ? &mesh_velocity_new : nullptr;
     options.mapping     = geometry.current;

@@ -27,7 +27,10 @@ namespace valvefsi
                       "3",
                       Integer(1, 1000),
                       "Cell layers between the core and the wall.");
-    prm.declare_entry("Axial cells", "10", Integer(1, 100000), "Cells along z.");
+    prm.declare_entry("Axial cells",
+                      "10",
+                      Integer(1, 100000),
+                      "Cells along z.");
     prm.declare_entry("Wall grading",
                       "0.5",
                       Double(0.01, 100),
@@ -67,15 +70,14 @@ namespace valvefsi
     /// The O-grid cross-section in the plane (with duplicate vertices
     /// merged).
     void
-    make_cross_section(dealii::Triangulation<2> &tria,
-                       const PipeParameters     &p)
+    make_cross_section(dealii::Triangulation<2> &tria, const PipeParameters &p)
     {
       using dealii::Point;
-      const unsigned int          n = p.core_cells, m = p.radial_cells;
-      const double                a = p.core_size * p.radius;
-      std::vector<Point<2>>       vertices;
+      const unsigned int               n = p.core_cells, m = p.radial_cells;
+      const double                     a = p.core_size * p.radius;
+      std::vector<Point<2>>            vertices;
       std::vector<dealii::CellData<2>> cells;
-      const auto add_quad = [&](const Point<2> &p0,
+      const auto                       add_quad = [&](const Point<2> &p0,
                                 const Point<2> &p1,
                                 const Point<2> &p2,
                                 const Point<2> &p3) {
@@ -95,7 +97,10 @@ namespace valvefsi
       };
       for (unsigned int j = 0; j < n; ++j)
         for (unsigned int i = 0; i < n; ++i)
-          add_quad(core(i, j), core(i + 1, j), core(i, j + 1), core(i + 1, j + 1));
+          add_quad(core(i, j),
+                   core(i + 1, j),
+                   core(i, j + 1),
+                   core(i + 1, j + 1));
       // layer positions 0 = core boundary, 1 = wall; thickness ratio
       // between neighbours g = grading^(1/(m-1))
       std::vector<double> xi(m + 1, 0.0);
@@ -114,8 +119,9 @@ namespace valvefsi
       // ring: four sides, rotated copies of the side x = a
       for (unsigned int side = 0; side < 4; ++side)
         {
-          const double c = std::cos(side * M_PI / 2), s = std::sin(side * M_PI / 2);
-          const auto   rot = [&](const Point<2> &q) {
+          const double c = std::cos(side * M_PI / 2),
+                       s = std::sin(side * M_PI / 2);
+          const auto rot = [&](const Point<2> &q) {
             return Point<2>(c * q[0] - s * q[1], s * q[0] + c * q[1]);
           };
           const auto point = [&](const unsigned int i, const unsigned int j) {
@@ -129,10 +135,13 @@ namespace valvefsi
           for (unsigned int j = 0; j < m; ++j)
             for (unsigned int i = 0; i < n; ++i)
               // radial direction first so that the cell is right-handed
-              add_quad(point(i, j), point(i, j + 1), point(i + 1, j), point(i + 1, j + 1));
+              add_quad(point(i, j),
+                       point(i, j + 1),
+                       point(i + 1, j),
+                       point(i + 1, j + 1));
         }
-      dealii::SubCellData        subcell;
-      std::vector<unsigned int>  considered;
+      dealii::SubCellData       subcell;
+      std::vector<unsigned int> considered;
       dealii::GridTools::delete_duplicated_vertices(
         vertices, cells, subcell, considered, 1e-10 * p.radius);
       dealii::GridTools::consistently_order_cells(cells);
@@ -156,8 +165,10 @@ namespace valvefsi
         dealii::Triangulation<2> section;
         make_cross_section(section, params);
         dealii::Triangulation<3> pipe;
-        dealii::GridGenerator::extrude_triangulation(
-          section, params.axial_cells + 1, params.length, pipe);
+        dealii::GridGenerator::extrude_triangulation(section,
+                                                     params.axial_cells + 1,
+                                                     params.length,
+                                                     pipe);
         const double tol  = 1e-8 * params.length;
         const double ring = 0.999 * params.core_size * params.radius;
         for (const auto &cell : pipe.active_cell_iterators())

@@ -49,10 +49,10 @@ namespace valvefsi
     rhs.reinit(owned, comm);
     increment.reinit(owned, comm);
 
-    const auto        &fe = dof_handler.get_fe();
-    const unsigned int k  = fe.degree;
-    dealii::QGauss<dim> quadrature(k + 1);
-    dealii::FEValues<dim> fe_values(mapping,
+    const auto                              &fe = dof_handler.get_fe();
+    const unsigned int                       k  = fe.degree;
+    dealii::QGauss<dim>                      quadrature(k + 1);
+    dealii::FEValues<dim>                    fe_values(mapping,
                                     fe,
                                     quadrature,
                                     dealii::update_gradients |
@@ -104,8 +104,8 @@ namespace valvefsi
               for (unsigned int i = 0; i < n; ++i)
                 for (unsigned int l = 0; l <= i; ++l)
                   {
-                    const double v =
-                      s * (2.0 * mu * (eps[i] * eps[l]) + lambda * div[i] * div[l]);
+                    const double v = s * (2.0 * mu * (eps[i] * eps[l]) +
+                                          lambda * div[i] * div[l]);
                     local(i, l) += v;
                     if (l != i)
                       local(l, i) += v;
@@ -169,9 +169,8 @@ namespace valvefsi
         catch (const dealii::SolverControl::NoConvergence &e)
           {
             std::ostringstream m;
-            m << "the mesh-motion CG solver did not converge in "
-              << e.last_step << " iterations (residual " << e.last_residual
-              << ")";
+            m << "the mesh-motion CG solver did not converge in " << e.last_step
+              << " iterations (residual " << e.last_residual << ")";
             throw std::runtime_error(m.str());
           }
         its = control.last_step();

@@ -107,14 +107,14 @@ namespace valvefsi
                                          const BoundaryNames      &names)
   {
     prm.enter_subsection("Mesh motion");
-    method                          = prm.get("Method");
-    displacement                    = prm.get("Displacement");
-    degree                          = prm.get_integer("Degree");
-    elastic.stiffening_exponent     = prm.get_double("Stiffening exponent");
-    elastic.poisson_ratio           = prm.get_double("Poisson ratio");
-    elastic.tolerance               = prm.get_double("Solver tolerance");
-    minimum_jacobian_ratio          = prm.get_double("Minimum Jacobian ratio");
-    velocity_level                  = prm.get("Mesh velocity level");
+    method                      = prm.get("Method");
+    displacement                = prm.get("Displacement");
+    degree                      = prm.get_integer("Degree");
+    elastic.stiffening_exponent = prm.get_double("Stiffening exponent");
+    elastic.poisson_ratio       = prm.get_double("Poisson ratio");
+    elastic.tolerance           = prm.get_double("Solver tolerance");
+    minimum_jacobian_ratio      = prm.get_double("Minimum Jacobian ratio");
+    velocity_level              = prm.get("Mesh velocity level");
     prm.enter_subsection("Boundary conditions");
     for (const auto &name : names.names())
       {
@@ -192,12 +192,12 @@ namespace valvefsi
           for (const auto id : ids)
             {
               if (b.second.type == "fixed")
-                boundary_data[id] = std::make_unique<Expression<dim>>(
-                  zero_expression(dim),
-                  dim,
-                  context.constants,
-                  bsection,
-                  "Displacement");
+                boundary_data[id] =
+                  std::make_unique<Expression<dim>>(zero_expression(dim),
+                                                    dim,
+                                                    context.constants,
+                                                    bsection,
+                                                    "Displacement");
               else if (b.second.type == "displacement")
                 boundary_data[id] =
                   std::make_unique<Expression<dim>>(b.second.displacement,
@@ -219,8 +219,9 @@ namespace valvefsi
   {
     dealii::TimerOutput::Scope scope(context.timer, "mesh motion: setup");
     const MPI_Comm             comm = context.mpi_communicator;
-    fe = std::make_unique<dealii::FESystem<dim>>(
-      dealii::FE_Q<dim>(params.degree), dim);
+    fe =
+      std::make_unique<dealii::FESystem<dim>>(dealii::FE_Q<dim>(params.degree),
+                                              dim);
     dofs.distribute_dofs(*fe);
     owned    = dofs.locally_owned_dofs();
     relevant = dealii::DoFTools::extract_locally_relevant_dofs(dofs);
@@ -234,8 +235,9 @@ namespace valvefsi
     // reuses their Jacobians, which is wrong once the mesh moves (a Q1
     // displacement is represented exactly by a Q2 mapping).
     const unsigned int moving_degree = std::max(2U, params.degree);
-    current_mapping = std::make_unique<dealii::MappingQCache<dim>>(moving_degree);
-    step_mapping    = std::make_unique<dealii::MappingQCache<dim>>(moving_degree);
+    current_mapping =
+      std::make_unique<dealii::MappingQCache<dim>>(moving_degree);
+    step_mapping = std::make_unique<dealii::MappingQCache<dim>>(moving_degree);
 
     hanging.clear();
     hanging.reinit(relevant);
@@ -267,8 +269,10 @@ namespace valvefsi
 
     if (!prescribed)
       {
-        elastic = std::make_unique<ElasticMeshSolver<dim>>(
-          dofs, *reference, params.elastic, comm);
+        elastic = std::make_unique<ElasticMeshSolver<dim>>(dofs,
+                                                           *reference,
+                                                           params.elastic,
+                                                           comm);
         elastic->setup(owned, relevant, hanging, homogeneous);
       }
     output = std::make_unique<FieldOutput<dim>>(context.output_directory,
@@ -355,10 +359,8 @@ namespace valvefsi
     // the displacement there.
     const dealii::FE_Q<dim>       points_fe(cache.get_degree());
     const dealii::Quadrature<dim> points(points_fe.get_unit_support_points());
-    dealii::Threads::ThreadLocalStorage<
-      std::unique_ptr<dealii::FEValues<dim>>>
+    dealii::Threads::ThreadLocalStorage<std::unique_ptr<dealii::FEValues<dim>>>
       storage;
-    const dealii::FEValuesExtractors::Vector displacement(0);
     cache.initialize(
       context.triangulation,
       [&](const typename dealii::Triangulation<dim>::cell_iterator &cell) {
@@ -369,14 +371,24 @@ namespace valvefsi
             *fe,
             points,
             dealii::update_values | dealii::update_quadrature_points);
-        const typename dealii::DoFHandler<dim>::cell_iterator dof_cell(
-          &context.triangulation, cell->level(), cell->index(), &dofs);
-        fv->reinit(dof_cell);
-        std::vector<dealii::Tensor<1, dim>> values(points.size());
-        (*fv)[displacement].get_function_values(d, values);
+        fv->reinit(cell);
         std::vector<dealii::Point<dim>> result(points.size());
         for (unsigned int q = 0; q < points.size(); ++q)
-          result[q] = fv->quadrature_point(q) + values[q];
+          result[q] = fv->quadrature_point(q);
+        // (the cache also holds parent and artificial cells; only active
+        // cells with DoF values are moved, the others are never used)
+        if (!cell->is_active() || cell->is_artificial())
+          return result;
+        const typename dealii::DoFHandler<dim>::active_cell_iterator dof_cell(
+          &context.triangulation, cell->level(), cell->index(), &dofs);
+        dealii::Vector<double> local(fe->n_dofs_per_cell());
+        dof_cell->get_dof_values(d, local);
+        for (unsigned int i = 0; i < local.size(); ++i)
+          {
+            const unsigned int c = fe->system_to_component_index(i).first;
+            for (unsigned int q = 0; q < points.size(); ++q)
+              result[q][c] += local[i] * fv->shape_value_component(i, q, c);
+          }
         return result;
       });
   }
@@ -483,13 +495,25 @@ namespace valvefsi
 
 
   template <int dim>
+  void
+  MeshMotionComponent<dim>::reject_step()
+  {
+    d_new = d_old;
+    v_new = v_old;
+    update_geometry(nullptr);
+    current_min_ratio = minimum_jacobian_ratio().first;
+  }
+
+
+
+  template <int dim>
   std::pair<double, dealii::Point<dim>>
   MeshMotionComponent<dim>::minimum_jacobian_ratio() const
   {
     // Gauss points and the vertices (where a cell inverts first).
-    const dealii::QGauss<dim>     gauss(params.degree + 1);
+    const dealii::QGauss<dim>        gauss(params.degree + 1);
     const dealii::QGaussLobatto<dim> lobatto(2);
-    std::vector<dealii::Point<dim>> points(gauss.get_points());
+    std::vector<dealii::Point<dim>>  points(gauss.get_points());
     points.insert(points.end(),
                   lobatto.get_points().begin(),
                   lobatto.get_points().end());
@@ -503,8 +527,8 @@ namespace valvefsi
                               quadrature,
                               dealii::update_jacobians |
                                 dealii::update_quadrature_points);
-    double             worst = std::numeric_limits<double>::max();
-    dealii::Point<dim> where;
+    double                        worst = std::numeric_limits<double>::max();
+    dealii::Point<dim>            where;
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -522,8 +546,9 @@ namespace valvefsi
             }
         }
     // the location of the global minimum
-    const auto all = dealii::Utilities::MPI::all_gather(
-      context.mpi_communicator, std::make_pair(worst, where));
+    const auto all =
+      dealii::Utilities::MPI::all_gather(context.mpi_communicator,
+                                         std::make_pair(worst, where));
     auto best = all[0];
     for (const auto &a : all)
       if (a.first < best.first)
@@ -539,15 +564,15 @@ namespace valvefsi
   {
     // Volume and its rate int div v dx = int v.n ds of the configuration
     // at t_{n+1}.
-    const dealii::QGauss<dim>                 quadrature(params.degree + 1);
-    dealii::FEValues<dim>                     fv(*current_mapping,
+    const dealii::QGauss<dim>                quadrature(params.degree + 1);
+    dealii::FEValues<dim>                    fv(*current_mapping,
                              *fe,
                              quadrature,
                              dealii::update_gradients |
                                dealii::update_JxW_values);
-    const dealii::FEValuesExtractors::Vector  displacement(0);
-    std::vector<double>                       div(quadrature.size());
-    double                                    volume = 0, rate = 0;
+    const dealii::FEValuesExtractors::Vector displacement(0);
+    std::vector<double>                      div(quadrature.size());
+    double                                   volume = 0, rate = 0;
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -561,9 +586,7 @@ namespace valvefsi
         }
     volume = dealii::Utilities::MPI::sum(volume, context.mpi_communicator);
     rate   = dealii::Utilities::MPI::sum(rate, context.mpi_communicator);
-    return {{"min_J", current_min_ratio},
-            {"volume", volume},
-            {"dV_dt", rate}};
+    return {{"min_J", current_min_ratio}, {"volume", volume}, {"dV_dt", rate}};
   }
 
 
@@ -600,8 +623,7 @@ namespace valvefsi
   MeshMotionComponent<dim>::phase_times() const
   {
     return {{"mesh motion", solve_time},
-            {"mesh motion setup",
-             elastic ? elastic->setup_time : 0.0}};
+            {"mesh motion setup", elastic ? elastic->setup_time : 0.0}};
   }
 
 

@@ -421,8 +421,8 @@ namespace valvefsi
       }
 
     // Point pressures (located again whenever the mesh moved)
-    if (!all_points.empty() && (!points_ready || solver.geometry_version() !=
-                                                   points_version))
+    if (!all_points.empty() &&
+        (!points_ready || solver.geometry_version() != points_version))
       {
         point_cache.reinit(all_points,
                            dof_handler.get_triangulation(),

@@ -4,6 +4,12 @@
 Each --check is "COLUMN:REFERENCE:TOLERANCE[:KIND[:SELECT]]":
   KIND   rel (default) -> |v - ref| <= tol * |ref|;  abs -> |v - ref| <= tol
   SELECT last (default) | max | min | absmax | at=T (row with time closest to T)
+Each --series is "COLUMN|CSV|VALUE_COLUMN|SCALE|TOLERANCE": at every row,
+  |v - SCALE * table(t)| <= TOL * max |SCALE * table| with the periodic
+  linear interpolation of the CSV time series ('#' comments, header line).
+Each --relation is "COLUMN|EXPRESSION|TOLERANCE": at every row,
+  |v - EXPRESSION| <= TOL * max |EXPRESSION|, the expression a Python
+  expression of col("NAME") (other columns of the row) and t.
 The reference values and their sources are given where the test is defined
 (tests/CMakeLists.txt). Exits non-zero on any failed check.
 """
@@ -77,6 +83,63 @@ def check(rows, spec):
     return ok
 
 
+def read_table(path, column):
+    times, values, header = [], [], None
+    for line in open(path):
+        line = line.strip()
+        if not line or line.startswith("#"):
+            continue
+        parts = [x.strip() for x in line.split(",")]
+        if header is None:
+            try:
+                float(parts[0])
+            except ValueError:
+                header = parts
+                continue
+            header = []
+        index = header.index(column) if column in header else int(column)
+        times.append(float(parts[0]))
+        values.append(float(parts[index]))
+    return times, values
+
+
+def interpolate(times, values, t):
+    period = times[-1] - times[0]
+    t = times[0] + (t - times[0]) % period
+    for i in range(len(times) - 1):
+        if times[i] <= t <= times[i + 1]:
+            w = (t - times[i]) / (times[i + 1] - times[i])
+            return (1 - w) * values[i] + w * values[i + 1]
+    return values[-1]
+
+
+def check_series(rows, spec):
+    column, path, value_column, scale, tol = spec.split("|")
+    times, values = read_table(path, value_column)
+    ref = [float(scale) * interpolate(times, values, float(r["time"])) for r in rows]
+    err = max(abs(float(r[column]) - x) for r, x in zip(rows, ref))
+    limit = float(tol) * max(abs(x) for x in ref)
+    ok = err <= limit
+    print("%s %-24s against %s (%s x %s): max error %.4g, tolerance %.4g"
+          % ("PASS" if ok else "FAIL", column, os.path.basename(path),
+             scale, value_column, err, limit))
+    return ok
+
+
+def check_relation(rows, spec):
+    column, expression, tol = spec.split("|")
+    ref = []
+    for r in rows:
+        env = {"col": lambda name, r=r: float(r[name]), "t": float(r["time"])}
+        ref.append(eval(expression, {"__builtins__": {}}, env))
+    err = max(abs(float(r[column]) - x) for r, x in zip(rows, ref))
+    limit = float(tol) * max(abs(x) for x in ref)
+    ok = err <= limit
+    print("%s %-24s = %s: max error %.4g, tolerance %.4g"
+          % ("PASS" if ok else "FAIL", column, expression, err, limit))
+    return ok
+
+
 def scene_arguments(doc):
     """The options every scene-running test tool takes."""
     p = argparse.ArgumentParser(description=doc,
@@ -93,10 +156,14 @@ def scene_arguments(doc):
 def main():
     p = scene_arguments(__doc__)
     p.add_argument("--check", action="append", default=[])
+    p.add_argument("--series", action="append", default=[])
+    p.add_argument("--relation", action="append", default=[])
     p.add_argument("--expect-status", default="completed")
     p.add_argument("--expect-exit-code", type=int, default=None)
     p.add_argument("--expect-file", action="append", default=[],
                    help="a file that must exist in the output directory")
+    p.add_argument("--expect-message", action="append", default=[],
+                   help="a text the run.json message must contain")
     a = p.parse_args()
 
     rc = run_scene(a.exe, a.prm, a.set, a.output_dir, a.np, a.mpiexec)
@@ -112,15 +179,24 @@ def main():
     if rc != expected_rc:
         ok = False
         print("FAIL exit code %d, expected %d" % (rc, expected_rc))
+    for m in a.expect_message:
+        present = m in run.get("message", "")
+        ok = ok and present
+        print("%s message contains '%s' (message: %s)"
+              % ("PASS" if present else "FAIL", m, run.get("message", "")))
     for f in a.expect_file:
         present = os.path.exists(os.path.join(a.output_dir, f))
         ok = ok and present
         print("%s file %s %s" % ("PASS" if present else "FAIL", f,
                                  "exists" if present else "is missing"))
-    if a.check:
+    if a.check or a.series or a.relation:
         rows = read_csv(os.path.join(a.output_dir, "functionals.csv"))
         for spec in a.check:
             ok = check(rows, spec) and ok
+        for spec in a.series:
+            ok = check_series(rows, spec) and ok
+        for spec in a.relation:
+            ok = check_relation(rows, spec) and ok
     sys.exit(0 if ok else 1)
 
 

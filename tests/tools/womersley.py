@@ -17,7 +17,8 @@ all steps of |Q - Q_exact| and |w_c - w_c,exact|, relative to the maxima of
 |Q_exact| and |w_c,exact|.
 
   --refinements 0 1 2  runs the levels in turn and also requires each error
-                       to decrease under refinement (convergence study).
+                       to decrease under refinement (convergence study);
+  --time-steps a b c   the time step of each level.
 """
 import cmath
 import json
@@ -94,6 +95,8 @@ def main():
     p.add_argument("--P1", type=float, default=8.0)
     p.add_argument("--tolerance", type=float, default=0.03)
     p.add_argument("--refinements", type=int, nargs="*", default=None)
+    p.add_argument("--time-steps", type=float, nargs="*", default=None,
+                   help="time step per refinement level (default: the prm's)")
     p.add_argument("--print-initial-condition", action="store_true")
     a = p.parse_args()
 
@@ -116,8 +119,10 @@ def main():
             "Fluid/Initial conditions/Velocity time derivative=" + rate] + a.set
     levels = a.refinements if a.refinements else [None]
     ok, history = True, []
-    for level in levels:
+    for i, level in enumerate(levels):
         extra = [] if level is None else ["Geometry/Global refinement=%d" % level]
+        if a.time_steps:
+            extra.append("Time/Time step=%.17g" % a.time_steps[i])
         out = a.output_dir if level is None else os.path.join(a.output_dir,
                                                               "ref%d" % level)
         rc = run_scene(a.exe, a.prm, sets + extra, out, a.np, a.mpiexec)

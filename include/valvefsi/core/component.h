@@ -129,6 +129,12 @@ namespace valvefsi
     virtual void
     accept_step(const TimeStepInfo &step) = 0;
 
+    /// The step failed: return to the last accepted state (before the
+    /// last good state is written). The default keeps everything.
+    virtual void
+    reject_step()
+    {}
+
     /// Functionals of the current state (the state at t_{n+1}).
     virtual FunctionalValues
     functionals(const TimeStepInfo &step) = 0;

@@ -94,12 +94,12 @@ namespace valvefsi
      * @p with_derivative.
      */
     void
-    flow_rates(const Fields                                     &fields,
-               const Options                                    &options,
-               const dealii::AffineConstraints<double>          &constraints,
-               const bool                                        with_derivative,
-               std::map<const FluidBoundaryCondition<dim> *, FlowRate> &result)
-      const;
+    flow_rates(
+      const Fields                                            &fields,
+      const Options                                           &options,
+      const dealii::AffineConstraints<double>                 &constraints,
+      const bool                                               with_derivative,
+      std::map<const FluidBoundaryCondition<dim> *, FlowRate> &result) const;
 
     FluidAssembler(
       const FluidParameters                               &params,

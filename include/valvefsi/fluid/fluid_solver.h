@@ -182,9 +182,9 @@ namespace valvefsi
     void
     update_flow_rates(const TimeStepInfo *step, const bool with_derivative);
 
-    const SceneContext<dim>                                            &context;
-    const FluidParameters                                              &params;
-    const FluidGeometry<dim>                                            geometry;
+    const SceneContext<dim> &context;
+    const FluidParameters   &params;
+    const FluidGeometry<dim> geometry;
     std::map<dealii::types::boundary_id, FluidBoundaryCondition<dim> *> bcs;
     std::map<dealii::types::boundary_id, const FluidBoundaryCondition<dim> *>
       const_bcs;
@@ -240,7 +240,7 @@ namespace valvefsi
     // flow-rate coupled conditions
     std::map<const FluidBoundaryCondition<dim> *,
              typename FluidAssembler<dim>::FlowRate>
-                                                   flow;
+                                                flow;
     std::vector<FluidLinearSolver::LowRankTerm> low_rank;
   };
 } // namespace valvefsi

@@ -18,16 +18,16 @@ namespace valvefsi
    */
   struct MeshParameters
   {
-    std::string  source = "generator"; ///< "generator" or "file"
-    std::string  generator;
-    std::string  generator_arguments;
-    std::string  mesh_file;
-    std::string  boundary_names;
-    unsigned int global_refinement = 0;
-    std::string  refinement_region; ///< muParser expression, > 0 refines
-    unsigned int region_steps = 0;
-    std::string  refinement_boundaries;
-    unsigned int boundary_steps = 0;
+    std::string    source = "generator"; ///< "generator" or "file"
+    std::string    generator;
+    std::string    generator_arguments;
+    std::string    mesh_file;
+    std::string    boundary_names;
+    unsigned int   global_refinement = 0;
+    std::string    refinement_region; ///< muParser expression, > 0 refines
+    unsigned int   region_steps = 0;
+    std::string    refinement_boundaries;
+    unsigned int   boundary_steps = 0;
     PipeParameters pipe; ///< Generator = pipe
 
     static void

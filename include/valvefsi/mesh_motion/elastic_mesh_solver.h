@@ -18,8 +18,8 @@ namespace valvefsi
   {
     double       stiffening_exponent = 1.0;
     double       poisson_ratio       = 0.3;
-    double       tolerance           = 1e-10; ///< relative to the initial residual
-    unsigned int max_iterations      = 1000;
+    double       tolerance      = 1e-10; ///< relative to the initial residual
+    unsigned int max_iterations = 1000;
   };
 
   /**
@@ -78,11 +78,11 @@ namespace valvefsi
     const Parameters               params;
     MPI_Comm                       comm;
 
-    dealii::TrilinosWrappers::SparseMatrix       full_matrix;
-    dealii::TrilinosWrappers::SparseMatrix       matrix;
-    dealii::TrilinosWrappers::PreconditionAMG    amg;
-    dealii::TrilinosWrappers::MPI::Vector        rhs;
-    dealii::TrilinosWrappers::MPI::Vector        increment;
+    dealii::TrilinosWrappers::SparseMatrix    full_matrix;
+    dealii::TrilinosWrappers::SparseMatrix    matrix;
+    dealii::TrilinosWrappers::PreconditionAMG amg;
+    dealii::TrilinosWrappers::MPI::Vector     rhs;
+    dealii::TrilinosWrappers::MPI::Vector     increment;
   };
 } // namespace valvefsi
 

@@ -22,11 +22,11 @@ namespace valvefsi
    */
   struct MeshMotionParameters
   {
-    std::string  method = "elastic"; ///< elastic | prescribed
-    std::string  displacement;       ///< prescribed: d(x, t)
-    unsigned int degree = 0;         ///< 0: Fluid/Degree
-    double       minimum_jacobian_ratio = 0.05;
-    std::string  velocity_level         = "alpha_m";
+    std::string           method = "elastic";         ///< elastic | prescribed
+    std::string           displacement;               ///< prescribed: d(x, t)
+    unsigned int          degree                 = 0; ///< 0: Fluid/Degree
+    double                minimum_jacobian_ratio = 0.05;
+    std::string           velocity_level         = "alpha_m";
     ElasticMeshParameters elastic;
 
     struct Boundary
@@ -42,8 +42,7 @@ namespace valvefsi
                        const unsigned int        dim);
 
     void
-    parse_parameters(dealii::ParameterHandler &prm,
-                     const BoundaryNames      &names);
+    parse_parameters(dealii::ParameterHandler &prm, const BoundaryNames &names);
   };
 
   /**
@@ -95,6 +94,9 @@ namespace valvefsi
 
     void
     accept_step(const TimeStepInfo &step) override;
+
+    void
+    reject_step() override;
 
     FunctionalValues
     functionals(const TimeStepInfo &step) override;
@@ -171,13 +173,12 @@ namespace valvefsi
     // owned
     dealii::TrilinosWrappers::MPI::Vector d_old, d_new, v_old, v_new, work;
     // ghosted
-    dealii::TrilinosWrappers::MPI::Vector d_current, v_current, d_step,
-      v_step;
+    dealii::TrilinosWrappers::MPI::Vector d_current, v_current, d_step, v_step;
 
-    unsigned long              geometry_version = 0;
-    double                     current_min_ratio = 1;
-    unsigned long              linear_iterations = 0;
-    double                     solve_time        = 0;
+    unsigned long                     geometry_version  = 0;
+    double                            current_min_ratio = 1;
+    unsigned long                     linear_iterations = 0;
+    double                            solve_time        = 0;
     std::unique_ptr<FieldOutput<dim>> output;
   };
 } // namespace valvefsi

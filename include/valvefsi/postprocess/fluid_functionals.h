@@ -111,7 +111,7 @@ namespace valvefsi
     std::vector<std::string>                           mean_pressure_boundaries;
     std::vector<dealii::Point<dim>>                    all_points;
     dealii::Utilities::MPI::RemotePointEvaluation<dim> point_cache;
-    bool                                               points_ready = false;
+    bool                                               points_ready   = false;
     unsigned long                                      points_version = 0;
     std::unique_ptr<Expression<dim>>                   exact;
     dealii::TrilinosWrappers::MPI::Vector              reaction;

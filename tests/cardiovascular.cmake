@@ -1,0 +1,149 @@
+# Tests of the cardiovascular-flow issue: ALE on moving meshes, mesh motion,
+# outflow models, backflow stabilization, LV pressure inflow.
+
+# --- Geometric conservation (uniform flow on a moving mesh) ----------------
+# Exact: u = (1, 0.5), p = 0 for every mesh motion; required to round-off.
+valvefsi_test(NAME ale/gcl-2d LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/gcl-2d.prm --output-dir ${OUT}/gcl-2d
+  --check "L2_u_error:0:1e-12:abs:max" --check "L2_p_error:0:1e-12:abs:max"
+  --check "min_J:0.55:0.45:abs:min")
+valvefsi_test(NAME ale/gcl-2d-q1 LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/gcl-2d.prm --output-dir ${OUT}/gcl-2d-q1 --set Fluid/Degree=1
+  --check "L2_u_error:0:1e-12:abs:max" --check "L2_p_error:0:1e-12:abs:max")
+# Uniform flow with gravity (tests/prm/gcl-hydrostatic-2d.prm), np = 2.
+valvefsi_test(NAME ale/gcl-2d-hydrostatic LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --np 2
+  --prm ${TPRM}/gcl-hydrostatic-2d.prm --output-dir ${OUT}/gcl-2d-hydrostatic
+  --check "L2_u_error:0:1e-11:abs:max" --check "L2_p_error:0:1e-11:abs:max")
+
+# --- Manufactured solutions on moving meshes -------------------------------
+# Kovasznay flow on a curved mesh that moves (spatial orders as for the
+# fixed mesh: L2(u) >= k + 1 - 0.2, H1(u) >= k - 0.2, L2(p) >= k - 0.2).
+valvefsi_test(NAME ale/kovasznay-moving-q1 LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/convergence.py --exe ${EXE}
+  --prm ${TPRM}/kovasznay-moving-2d.prm --set Fluid/Degree=1
+  --output-dir ${OUT}/kovasznay-moving-q1
+  --vary "Geometry/Global refinement" --values 4 5 6
+  --order L2_u_error:1.8 --order H1_u_error:0.8 --order L2_p_error:0.8)
+valvefsi_test(NAME ale/kovasznay-moving-q2 LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/convergence.py --exe ${EXE}
+  --prm ${TPRM}/kovasznay-moving-2d.prm --set Fluid/Degree=2
+  --output-dir ${OUT}/kovasznay-moving-q2
+  --vary "Geometry/Global refinement" --values 3 4 5
+  --order L2_u_error:2.8 --order H1_u_error:1.8 --order L2_p_error:1.8)
+# Rotation flow on an affinely moving mesh: no spatial error, temporal
+# order of generalized-alpha with the moving geometry >= 1.8.
+valvefsi_test(NAME ale/rotation-moving-2d LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/convergence.py --exe ${EXE}
+  --prm ${TPRM}/rotation-moving-2d.prm --output-dir ${OUT}/rotation-moving-2d
+  --vary "Time/Time step" --values 0.1 0.05 0.025 0.0125
+  --order L2_u_error:1.8 --order L2_p_error:1.8)
+
+# --- Womersley flow (Womersley 1955; ../shared/REFERENCES.md) --------------
+# Flow rate and centreline velocity within 3 % of the analytic solution.
+valvefsi_test(NAME womersley/pipe-3d LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/womersley.py --exe ${EXE}
+  --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley --tolerance 0.03)
+valvefsi_test(NAME mpi/womersley-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/womersley.prm
+  --output-dir ${OUT}/womersley-np2 --b-np 2 --all 1e-6 --floor 1e-3)
+# Convergence under refinement in space and time (h and dt halved).
+valvefsi_test(NAME womersley/convergence LABEL long NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/womersley.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --np 2
+  --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley-convergence
+  --refinements 0 1 2 --time-steps 0.05 0.025 0.0125 --tolerance 0.03)
+
+# --- Lumped outflow models -------------------------------------------------
+# Outlet pressure against the resistance law and the RCR ODE driven by the
+# imposed Q(t) (RCR values of ../shared/REFERENCES.md: R_p = 121,
+# C = 1.5e-5, R_d = 1212; resistance of the paper: p0 = 80 mmHg, R = 70),
+# within 1 %; Newton iterations per step bounded (implicit outflow).
+valvefsi_test(NAME outflow/resistance LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/lumped_outflow.py --exe ${EXE}
+  --prm ${TPRM}/pipe-outflow.prm --output-dir ${OUT}/outflow-resistance
+  --model resistance --tolerance 0.01 --max-newton 6)
+valvefsi_test(NAME outflow/rcr LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/lumped_outflow.py --exe ${EXE}
+  --prm ${TPRM}/pipe-outflow.prm --output-dir ${OUT}/outflow-rcr
+  --model rcr --pc0 5000 --pd 1000 --tolerance 0.01 --max-newton 6)
+# The tangent of the implicit resistance is exact: with a strong coupling
+# (R = 1e5) and a new Jacobian every iteration Newton converges
+# quadratically (<= 3.5 iterations per step on average).
+valvefsi_test(NAME outflow/resistance-newton LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/lumped_outflow.py --exe ${EXE}
+  --prm ${TPRM}/pipe-outflow.prm --output-dir ${OUT}/outflow-newton
+  --model resistance --R 1e5 --tolerance 0.01 --max-newton 3.5
+  --set "Time/End time=0.04"
+  --set "Fluid/Nonlinear solver/Jacobian update=every iteration"
+  --set "Fluid/Linear solver/Adaptive tolerance=false"
+  --set "Fluid/Linear solver/Relative tolerance=1e-10")
+valvefsi_test(NAME mpi/rcr-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${TPRM}/pipe-outflow.prm
+  --set "Time/End time=0.1" --set "Fluid/Initial conditions/Pressure=1210"
+  --output-dir ${OUT}/rcr-np2 --b-np 2 --all 1e-6 --floor 1e-3)
+
+# --- Backflow stabilization: flow reversal at the outlet -------------------
+valvefsi_test(NAME stability/backflow-unstabilized LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/backflow-2d.prm --output-dir ${OUT}/backflow-off
+  --set "Fluid/Boundary conditions/outflow/Backflow stabilization=0"
+  --set Output/Format=vtu --set Output/Interval=0
+  --expect-status diverged --expect-message "Newton"
+  --expect-file fluid_last_good.pvd)
+valvefsi_test(NAME stability/backflow-stabilized LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/backflow-2d.prm --output-dir ${OUT}/backflow-on
+  --check "Q(outflow):-0.5:0.5:abs:min" --check "time:2:1e-12")
+
+# --- Mesh motion -----------------------------------------------------------
+# Pipe with a radially pulsing wall: all Jacobians positive and the mass
+# balance Q_in - Q_out = dV/dt to 1e-6 relative. With rho_inf = 0
+# (alpha_f = 1) the continuity equation is enforced on the configuration at
+# t_{n+1}, so the balance holds to the solver tolerance at every step.
+valvefsi_test(NAME mesh/pipe-wall-motion LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/mass_balance.py --exe ${EXE}
+  --prm ${TPRM}/pipe-wall-motion.prm --output-dir ${OUT}/pipe-wall-motion
+  --flow "Q(inflow)" --flow "Q(outflow)" --tolerance 1e-6 --fd-tolerance 0.1)
+# With rho_inf = 0.5 the balance is enforced at t_{n+alpha_f}; at t_{n+1}
+# it holds to the O(dt^2) time-integration error.
+valvefsi_test(NAME mesh/pipe-wall-motion-alpha LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/mass_balance.py --exe ${EXE}
+  --prm ${TPRM}/pipe-wall-motion.prm --output-dir ${OUT}/pipe-wall-motion-a
+  --set "Time/Spectral radius=0.5"
+  --flow "Q(inflow)" --flow "Q(outflow)" --tolerance 1e-3 --fd-tolerance 0.05)
+valvefsi_test(NAME mpi/pipe-wall-motion-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${TPRM}/pipe-wall-motion.prm
+  --set "Time/End time=0.25"
+  --output-dir ${OUT}/pipe-wall-motion-np2 --b-np 2 --all 1e-6 --floor 1e-3)
+# A motion that would invert cells stops the run before it does, with the
+# reason in run.json and the last good state written.
+valvefsi_test(NAME mesh/inversion-stop LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/gcl-2d.prm --output-dir ${OUT}/inversion
+  --set "Scene/Constants=A=0.6" --set Output/Format=vtu
+  --expect-status diverged --expect-message "Jacobian ratio"
+  --expect-file fluid_last_good.pvd --expect-file mesh_last_good.pvd)
+
+# --- LV pressure inflow and resistance outflow (Hsu et al. 2015 setup) -----
+# The mean inflow pressure follows the LV table in mmHg x 1333.22 (0.2 %;
+# backflow stabilization off at the inflow, where it adds about
+# gamma rho (u.n)^2); the outflow pressure follows p0 + R Q (0.1 %).
+valvefsi_test(NAME cardio/lv-pressure-inflow LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${PRM}/pipe-lv-resistance.prm --output-dir ${OUT}/lv-inflow
+  --set Output/Format=none
+  --set "Fluid/Boundary conditions/inflow/Backflow stabilization=0"
+  --series "p_mean(inflow)|${PRM}/data/lv-pressure-one-cycle.csv|p_lv_mmHg|1333.22|2e-3"
+  --relation "p_mean(outflow)|106657.6 + 70*col('Q(outflow)')|1e-3")
+valvefsi_test(NAME cardio/pipe-lv-resistance LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${PRM}/pipe-lv-resistance.prm --output-dir ${OUT}/lv-resistance
+  --relation "p_mean(outflow)|106657.6 + 70*col('Q(outflow)')|1e-3"
+  --expect-file fluid.pvd)
