@@ -550,6 +550,12 @@ namespace valvefsi
                      << std::setprecision(2) << res << std::defaultfloat << "  "
                      << std::fixed << std::setprecision(2)
                      << step_timer.wall_time() << " s" << std::defaultfloat;
+                for (const auto &c : components)
+                  {
+                    const std::string summary = c->step_summary();
+                    if (!summary.empty())
+                      pout << "  " << summary;
+                  }
                 {
                   // estimated time to the end from the mean time per step
                   const double elapsed = loop_timer.wall_time();

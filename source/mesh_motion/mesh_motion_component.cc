@@ -610,6 +610,18 @@ namespace valvefsi
 
 
   template <int dim>
+  std::string
+  MeshMotionComponent<dim>::step_summary() const
+  {
+    std::ostringstream s;
+    s << "min J/J_ref " << std::fixed << std::setprecision(3)
+      << current_min_ratio;
+    return s.str();
+  }
+
+
+
+  template <int dim>
   std::map<std::string, unsigned long long>
   MeshMotionComponent<dim>::n_dofs() const
   {

@@ -145,6 +145,14 @@ namespace valvefsi
                  const double       time,
                  const std::string &suffix) = 0;
 
+    /// A short text appended to the progress line of each step (e.g. the
+    /// minimum Jacobian ratio of the moving mesh); empty: nothing.
+    virtual std::string
+    step_summary() const
+    {
+      return "";
+    }
+
     /// Degrees of freedom per field, for run.json.
     virtual std::map<std::string, unsigned long long>
     n_dofs() const = 0;

@@ -106,6 +106,9 @@ namespace valvefsi
                  const double       time,
                  const std::string &suffix) override;
 
+    std::string
+    step_summary() const override;
+
     std::map<std::string, unsigned long long>
     n_dofs() const override;
 
