@@ -147,3 +147,12 @@ valvefsi_test(NAME cardio/pipe-lv-resistance LABEL quick COMMAND
   --prm ${PRM}/pipe-lv-resistance.prm --output-dir ${OUT}/lv-resistance
   --relation "p_mean(outflow)|106657.6 + 70*col('Q(outflow)')|1e-3"
   --expect-file fluid.pvd)
+
+# Second-order time integration of the Windkessel ODE inside the coupled
+# step: the capacitor pressure of the condition against the ODE driven by
+# the flow rate the fluid delivers, dt = 0.008, 0.004, 0.002: order >= 1.8.
+valvefsi_test(NAME outflow/rcr-time-order LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/lumped_outflow.py --exe ${EXE}
+  --prm ${TPRM}/pipe-outflow.prm --output-dir ${OUT}/outflow-rcr-order
+  --model rcr --pc0 5000 --pd 1000 --capacitor --discrete-flow-rate
+  --time-steps 0.008 0.004 0.002 --min-order 1.8 --max-newton 8)

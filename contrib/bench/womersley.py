@@ -72,12 +72,16 @@ def main():
     # mesh motion cost
     mm_prm = os.path.join(bc.ROOT, "tests", "prm", "pipe-wall-motion.prm")
     mm = []
+    prescribed = ["Mesh motion/Method=prescribed",
+                  "Mesh motion/Displacement=0.05*sin(pi*z/2)*sin(pi*t/0.5)^2*x/0.5; "
+                  "0.05*sin(pi*z/2)*sin(pi*t/0.5)^2*y/0.5; 0"]
+    finer = ["Geometry/Pipe/Core cells=4", "Geometry/Pipe/Radial cells=4",
+             "Geometry/Pipe/Axial cells=8", "Time/End time=0.125"]
     for label, sets in (("elastic (CG + AMG)", []),
-                        ("prescribed field", ["Mesh motion/Method=prescribed",
-                                              "Mesh motion/Displacement=0.05*sin(pi*z/2)*"
-                                              "sin(pi*t/0.5)^2*x/0.5; 0.05*sin(pi*z/2)*"
-                                              "sin(pi*t/0.5)^2*y/0.5; 0"])):
-        out = os.path.join(bc.WORK, "mesh-motion-" + label.split()[0])
+                        ("prescribed field", prescribed),
+                        ("elastic (CG + AMG), finer", finer),
+                        ("prescribed field, finer", prescribed + finer)):
+        out = os.path.join(bc.WORK, "mesh-motion-%d" % len(mm))
         info, rows, walls = bc.run_median(mm_prm, sets, out, 1, repeats=1 if quick else 3)
         mm.append((label, info))
         print("mesh motion %s: %.2f s" % (label, info["wall_time"]), flush=True)
@@ -105,8 +109,8 @@ def main():
     md += ("\nThe spatial error dominates on the coarse cross-sections and the "
            "time-step error (second order) on the fine ones.\n\n")
     md += "## Mesh motion\n\n"
-    md += ("Pipe with a radially pulsing wall (`tests/prm/pipe-wall-motion.prm`, Q2, "
-           "40 steps): wall time spent in the mesh-motion component (boundary data, "
+    md += ("Pipe with a radially pulsing wall (`tests/prm/pipe-wall-motion.prm`, Q2; "
+           "40 steps, the finer mesh 10 steps): wall time spent in the mesh-motion component (boundary data, "
            "solve, moving mappings, Jacobian check) against the fluid's assembly and "
            "linear solves.\n\n")
     rows = []

@@ -367,7 +367,7 @@ namespace valvefsi
         auto &fv = storage.get();
         if (!fv)
           fv = std::make_unique<dealii::FEValues<dim>>(
-            *mapping_q,
+            *reference, // cached undeformed geometry (no manifold queries)
             *fe,
             points,
             dealii::update_values | dealii::update_quadrature_points);

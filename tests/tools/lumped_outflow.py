@@ -9,6 +9,8 @@ flow rate Q(t) = Q0 (1 + A sin(2 pi t / T)):
 The initial pressure is set to the model's value at t = 0.
 The error is max_t |p - p_model| / max_t |p_model| over all steps; the
 mean Newton iterations per step (from run.json) are printed and bounded.
+With --time-steps dt1 dt2 ... the scene runs once per time step and the
+observed order of the error (least squares) must reach --min-order.
 """
 import json
 import math
@@ -35,7 +37,41 @@ def main():
     p.add_argument("--tolerance", type=float, default=0.01)
     p.add_argument("--max-newton", type=float, default=6.0,
                    help="bound on the mean Newton iterations per step")
+    p.add_argument("--time-steps", type=float, nargs="*", default=None)
+    p.add_argument("--min-order", type=float, default=1.8)
+    p.add_argument("--capacitor", action="store_true",
+                   help="rcr: compare the capacitor pressure p_c(outflow) of "
+                        "the condition with the ODE's p_c instead of the mean "
+                        "outlet pressure with R_p Q + p_c (the time "
+                        "integration of the ODE alone)")
+    p.add_argument("--discrete-flow-rate", action="store_true",
+                   help="drive the model with c Q(t), c the mean ratio of the "
+                        "computed outflow rate to Q(t) (removes the "
+                        "interpolation error of the inflow profile, which "
+                        "does not depend on the time step)")
     a = p.parse_args()
+    if a.time_steps:
+        ok, errors = True, []
+        for dt in a.time_steps:
+            e, good = run_once(a, ["Time/Time step=%.17g" % dt],
+                               os.path.join(a.output_dir, "dt%g" % dt))
+            errors.append(e)
+            ok = ok and good
+        xs = [math.log(dt) for dt in a.time_steps]
+        ys = [math.log(e) for e in errors]
+        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+        order = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / \
+            sum((x - mx) ** 2 for x in xs)
+        good = order >= a.min_order
+        print("%s observed order in time %.3f (required >= %.2f); errors %s"
+              % ("PASS" if good else "FAIL", order, a.min_order,
+                 ", ".join("%.3e" % e for e in errors)))
+        sys.exit(0 if ok and good else 1)
+    e, ok = run_once(a, [], a.output_dir)
+    sys.exit(0 if ok else 1)
+
+
+def run_once(a, extra, output_dir):
 
     def Q(t):
         return a.Q0 * (1 + a.A * math.sin(2 * math.pi * t / a.T))
@@ -56,12 +92,22 @@ def main():
                  bc + "Distal resistance=%.17g" % a.Rd,
                  bc + "Distal pressure=%.17g" % a.pd,
                  bc + "Initial capacitor pressure=%.17g" % a.pc0]
-    rc = run_scene(a.exe, a.prm, sets + a.set, a.output_dir, a.np, a.mpiexec)
-    run = json.load(open(os.path.join(a.output_dir, "run.json")))
+    rc = run_scene(a.exe, a.prm, sets + a.set + extra, output_dir, a.np,
+                   a.mpiexec)
+    run = json.load(open(os.path.join(output_dir, "run.json")))
     if rc != 0 or run["status"] != "completed":
         print("FAIL run status %s (exit code %d)" % (run["status"], rc))
         sys.exit(1)
-    rows = read_csv(os.path.join(a.output_dir, "functionals.csv"))
+    rows = read_csv(os.path.join(output_dir, "functionals.csv"))
+    c = 1.0
+    if a.discrete_flow_rate:
+        ratios = [float(r["Q(outflow)"]) / Q(float(r["time"])) for r in rows]
+        c = sum(ratios) / len(ratios)
+        print("discrete flow rate / Q(t) = %.8f" % c)
+    Q0 = Q
+
+    def Q(t):  # noqa: F811
+        return c * Q0(t)
 
     model = []
     if a.model == "resistance":
@@ -80,10 +126,11 @@ def main():
                 k4 = f(t + h, pc + h * k3)
                 pc += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
                 t += h
-            model.append(a.Rp * Q(t1) + pc)
-    err = max(abs(float(r["p_mean(outflow)"]) - m) for r, m in zip(rows, model))
+            model.append(pc if a.capacitor else a.Rp * Q(t1) + pc)
+    column = "p_c(outflow)" if a.capacitor else "p_mean(outflow)"
+    err = max(abs(float(r[column]) - m) for r, m in zip(rows, model))
     scale = max(abs(m) for m in model)
-    qerr = max(abs(float(r["Q(outflow)"]) - Q(float(r["time"]))) for r in rows)
+    qerr = max(abs(float(r["Q(outflow)"]) - Q0(float(r["time"]))) for r in rows)
     newton = run["nonlinear_iterations"] / max(run["steps"], 1)
     ok = err / scale < a.tolerance and newton <= a.max_newton
     print("%s %s outflow: max |p - p_model| / max |p_model| = %.3e (tolerance "
@@ -91,7 +138,7 @@ def main():
           "iterations per step (bound %.1f); %d steps, %.1f s"
           % ("PASS" if ok else "FAIL", a.model, err / scale, a.tolerance,
              qerr / a.Q0, newton, a.max_newton, run["steps"], run["wall_time"]))
-    sys.exit(0 if ok else 1)
+    return err / scale, ok
 
 
 if __name__ == "__main__":
