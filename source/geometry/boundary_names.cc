@@ -21,6 +21,27 @@ namespace valvefsi
 
 
 
+  std::string
+  default_boundary_names(const std::string &generator)
+  {
+    if (dealii::Utilities::trim(generator) == "pipe")
+      return "inflow:0, outflow:1, wall:2";
+    return "";
+  }
+
+
+
+  std::string
+  boundary_names_or_default(const std::string &names,
+                            const std::string &generator)
+  {
+    return dealii::Utilities::trim(names).empty() ?
+             default_boundary_names(generator) :
+             names;
+  }
+
+
+
   BoundaryNames::BoundaryNames(const std::string &list,
                                const std::string &section,
                                const std::string &entry)

@@ -34,8 +34,8 @@ namespace valvefsi
         "hyper_ball, cylinder (any name accepted by "
         "GridGenerator::generate_from_name_and_arguments), or one of "
         "ValveFSI's generators: 'pipe' (3D O-grid tube, subsection Pipe; "
-        "boundary ids 0 inflow, 1 outflow, 2 wall; Generator arguments are "
-        "ignored).");
+        "boundary ids 0 inflow, 1 outflow, 2 wall, named so when Boundary "
+        "names is empty; Generator arguments are ignored).");
       prm.declare_entry(
         "Generator arguments",
         "0: 1: true",
@@ -110,6 +110,8 @@ namespace valvefsi
     prm.leave_subsection();
     prm.leave_subsection();
     pipe.parse_parameters(prm);
+    if (source == "generator")
+      boundary_names = boundary_names_or_default(boundary_names, generator);
     check_input(source != "file" || !mesh_file.empty(),
                 "Geometry",
                 "Mesh file",

@@ -61,6 +61,19 @@ namespace valvefsi
   /// Parse the names in a Geometry/Boundary names list without checking.
   std::vector<std::string>
   boundary_names_in(const std::string &list);
+
+  /**
+   * The boundary names a ValveFSI generator gives its mesh when
+   * Geometry/Boundary names is empty ('pipe': "inflow:0, outflow:1, wall:2"),
+   * or "" for other generators.
+   */
+  std::string
+  default_boundary_names(const std::string &generator);
+
+  /// Geometry/Boundary names as given, or the generator's default.
+  std::string
+  boundary_names_or_default(const std::string &names,
+                            const std::string &generator);
 } // namespace valvefsi
 
 #endif
