@@ -446,6 +446,7 @@ namespace valvefsi
     dealii::TimerOutput::Scope scope(context.timer, "mesh motion: solve");
     dealii::Timer              timer;
     report.linear_iterations = compute_displacement(step.t_new, d_new);
+    last_iterations          = report.linear_iterations;
     linear_iterations += report.linear_iterations;
     // v_{n+1} = (d_{n+1} - d_n) / (gamma dt) - (1 - gamma) / gamma v_n
     const double gamma = step.scheme.gamma;
@@ -618,6 +619,8 @@ namespace valvefsi
     std::ostringstream s;
     s << "min J/J_ref " << std::fixed << std::setprecision(3)
       << current_min_ratio;
+    if (elastic)
+      s << "  mesh CG " << last_iterations;
     return s.str();
   }
 

@@ -181,6 +181,7 @@ namespace valvefsi
     unsigned long                     geometry_version  = 0;
     double                            current_min_ratio = 1;
     unsigned long                     linear_iterations = 0;
+    unsigned int                      last_iterations   = 0;
     double                            solve_time        = 0;
     std::unique_ptr<FieldOutput<dim>> output;
   };
