@@ -566,10 +566,9 @@ namespace valvefsi
             p_c_rate = 0;
             return;
           }
-        const auto  &g = step.scheme;
-        const double x = (flow_rate - x0_num) / denominator;
-        p_c += step.dt * (p_c_rate + g.gamma * (x - p_c_rate));
-        p_c_rate = x;
+        const double x = rate_at_new_level();
+        p_c            = capacitor_pressure_at(1.0);
+        p_c_rate       = x;
       }
 
       void
@@ -596,10 +595,24 @@ namespace valvefsi
       {
         if (step.steady)
           return p_d + r_d * flow_rate;
-        const auto  &g = step.scheme;
-        const double x = (flow_rate - x0_num) / denominator;
-        return p_c +
-               g.alpha_f * step.dt * (p_c_rate + g.gamma * (x - p_c_rate));
+        return capacitor_pressure_at(step.scheme.alpha_f);
+      }
+
+      /// pdot_{n+1} for the current flow rate (linear in Q).
+      double
+      rate_at_new_level() const
+      {
+        return (flow_rate - x0_num) / denominator;
+      }
+
+      /// p_c at t_{n+theta}: p_n + theta dt (pdot_n + gamma (pdot_{n+1} -
+      /// pdot_n)) for the current flow rate.
+      double
+      capacitor_pressure_at(const double theta) const
+      {
+        return p_c + theta * step.dt *
+                       (p_c_rate +
+                        step.scheme.gamma * (rate_at_new_level() - p_c_rate));
       }
 
       double       r_p = 0, cap = 1, r_d = 1, p_d = 0;

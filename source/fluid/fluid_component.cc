@@ -20,12 +20,9 @@ namespace valvefsi
     LinearSolverParameters::declare_parameters(prm);
     FluidFunctionalParameters::declare_parameters(prm, dim);
     prm.enter_subsection("Boundary conditions");
-    auto names = boundary_names_in(
-      boundary_names_or_default(input.lookup("Geometry/Boundary names", ""),
-                                input.lookup("Geometry/Generator", "")));
-    if (names.empty())
-      names.push_back("<boundary name>");
-    for (const auto &name : names)
+    for (const auto &name :
+         names_to_declare(input.lookup("Geometry/Boundary names", ""),
+                          input.lookup("Geometry/Generator", "")))
       {
         prm.enter_subsection(name);
         declare_boundary_condition_parameters<dim>(prm);

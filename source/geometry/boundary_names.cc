@@ -42,6 +42,17 @@ namespace valvefsi
 
 
 
+  std::vector<std::string>
+  names_to_declare(const std::string &names, const std::string &generator)
+  {
+    auto out = boundary_names_in(boundary_names_or_default(names, generator));
+    if (out.empty())
+      out.push_back("<boundary name>");
+    return out;
+  }
+
+
+
   BoundaryNames::BoundaryNames(const std::string &list,
                                const std::string &section,
                                const std::string &entry)

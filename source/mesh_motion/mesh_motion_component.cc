@@ -75,12 +75,9 @@ namespace valvefsi
                       "Relative tolerance of the CG solver of the elastic "
                       "problem.");
     prm.enter_subsection("Boundary conditions");
-    auto names = boundary_names_in(
-      boundary_names_or_default(input.lookup("Geometry/Boundary names", ""),
-                                input.lookup("Geometry/Generator", "")));
-    if (names.empty())
-      names.push_back("<boundary name>");
-    for (const auto &name : names)
+    for (const auto &name :
+         names_to_declare(input.lookup("Geometry/Boundary names", ""),
+                          input.lookup("Geometry/Generator", "")))
       {
         prm.enter_subsection(name);
         prm.declare_entry(
@@ -228,9 +225,11 @@ namespace valvefsi
     owned    = dofs.locally_owned_dofs();
     relevant = dealii::DoFTools::extract_locally_relevant_dofs(dofs);
 
-    mapping_q = std::make_unique<dealii::MappingQ<dim>>(params.degree);
+
     reference = std::make_unique<dealii::MappingQCache<dim>>(params.degree);
-    reference->initialize(*mapping_q, context.triangulation);
+    // the undeformed geometry, from the manifolds (curved walls), once
+    reference->initialize(dealii::MappingQ<dim>(params.degree),
+                          context.triangulation);
     // The moving mappings have degree >= 2 even for Q1: deal.II 9.4's
     // FEValues takes cells that are translations of each other in the
     // undeformed mesh to be similar under a degree-1 MappingQCache and
@@ -447,7 +446,6 @@ namespace valvefsi
     dealii::Timer              timer;
     report.linear_iterations = compute_displacement(step.t_new, d_new);
     last_iterations          = report.linear_iterations;
-    linear_iterations += report.linear_iterations;
     // v_{n+1} = (d_{n+1} - d_n) / (gamma dt) - (1 - gamma) / gamma v_n
     const double gamma = step.scheme.gamma;
     v_new              = d_new;

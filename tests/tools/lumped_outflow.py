@@ -104,17 +104,16 @@ def run_once(a, extra, output_dir):
         ratios = [float(r["Q(outflow)"]) / Q(float(r["time"])) for r in rows]
         c = sum(ratios) / len(ratios)
         print("discrete flow rate / Q(t) = %.8f" % c)
-    Q0 = Q
 
-    def Q(t):  # noqa: F811
-        return c * Q0(t)
+    def Q_model(t):
+        return c * Q(t)
 
     model = []
     if a.model == "resistance":
-        model = [a.p0 + a.R * Q(float(r["time"])) for r in rows]
+        model = [a.p0 + a.R * Q_model(float(r["time"])) for r in rows]
     else:
         pc, t = a.pc0, 0.0
-        f = lambda tt, y: (Q(tt) - (y - a.pd) / a.Rd) / a.C  # noqa: E731
+        f = lambda tt, y: (Q_model(tt) - (y - a.pd) / a.Rd) / a.C  # noqa: E731
         for r in rows:
             t1 = float(r["time"])
             n = 1000
@@ -126,11 +125,11 @@ def run_once(a, extra, output_dir):
                 k4 = f(t + h, pc + h * k3)
                 pc += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
                 t += h
-            model.append(pc if a.capacitor else a.Rp * Q(t1) + pc)
+            model.append(pc if a.capacitor else a.Rp * Q_model(t1) + pc)
     column = "p_c(outflow)" if a.capacitor else "p_mean(outflow)"
     err = max(abs(float(r[column]) - m) for r, m in zip(rows, model))
     scale = max(abs(m) for m in model)
-    qerr = max(abs(float(r["Q(outflow)"]) - Q0(float(r["time"]))) for r in rows)
+    qerr = max(abs(float(r["Q(outflow)"]) - Q(float(r["time"]))) for r in rows)
     newton = run["nonlinear_iterations"] / max(run["steps"], 1)
     ok = err / scale < a.tolerance and newton <= a.max_newton
     print("%s %s outflow: max |p - p_model| / max |p_model| = %.3e (tolerance "

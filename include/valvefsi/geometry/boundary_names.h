@@ -74,6 +74,14 @@ namespace valvefsi
   std::string
   boundary_names_or_default(const std::string &names,
                             const std::string &generator);
+
+  /**
+   * The names for which a component declares its per-boundary subsections:
+   * those of @p names (or of the generator's default), or the placeholder
+   * "<boundary name>" for the parameter documentation when there are none.
+   */
+  std::vector<std::string>
+  names_to_declare(const std::string &names, const std::string &generator);
 } // namespace valvefsi
 
 #endif

@@ -162,7 +162,6 @@ namespace valvefsi
     dealii::IndexSet                       owned, relevant;
     dealii::AffineConstraints<double>      hanging, homogeneous, constraints;
 
-    std::unique_ptr<dealii::MappingQ<dim>>      mapping_q;
     std::unique_ptr<dealii::MappingQCache<dim>> reference;
     std::unique_ptr<dealii::MappingQCache<dim>> current_mapping;
     std::unique_ptr<dealii::MappingQCache<dim>> step_mapping;
@@ -180,7 +179,6 @@ namespace valvefsi
 
     unsigned long                     geometry_version  = 0;
     double                            current_min_ratio = 1;
-    unsigned long                     linear_iterations = 0;
     unsigned int                      last_iterations   = 0;
     double                            solve_time        = 0;
     std::unique_ptr<FieldOutput<dim>> output;
