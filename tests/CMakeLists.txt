@@ -43,3 +43,4 @@ endforeach()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/fluid.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cardiovascular.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/wall.cmake)

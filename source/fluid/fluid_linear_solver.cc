@@ -10,12 +10,13 @@
 namespace valvefsi
 {
   void
-  LinearSolverParameters::declare_parameters(dealii::ParameterHandler &prm)
+  LinearSolverParameters::declare_parameters(dealii::ParameterHandler &prm,
+                                             const std::string &default_solver)
   {
     using namespace dealii::Patterns;
     prm.enter_subsection("Linear solver");
     prm.declare_entry("Solver",
-                      "gmres",
+                      default_solver,
                       Selection("gmres|direct"),
                       "'gmres': restarted GMRES with right preconditioning; "
                       "'direct': sparse LU of every Jacobian (Direct solver).");

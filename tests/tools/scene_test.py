@@ -10,6 +10,14 @@ Each --series is "COLUMN|CSV|VALUE_COLUMN|SCALE|TOLERANCE": at every row,
 Each --relation is "COLUMN|EXPRESSION|TOLERANCE": at every row,
   |v - EXPRESSION| <= TOL * max |EXPRESSION|, the expression a Python
   expression of col("NAME") (other columns of the row) and t.
+Each --oscillation is "COLUMN|T0|MEAN|AMPLITUDE|FREQUENCY|TOL" for a
+  periodic signal after time T0: mean = (max + min)/2 and amplitude =
+  (max - min)/2 over the rows with t >= T0, frequency from the upward
+  crossings of the mean (linearly interpolated, averaged over all full
+  periods); |mean - MEAN| <= TOL |AMPLITUDE|, |amplitude - AMPLITUDE| <= TOL
+  |AMPLITUDE|, |frequency - FREQUENCY| <= TOL FREQUENCY (TOL may be
+  "t_mean,t_amplitude,t_frequency").
+Each --no-growth is "COLUMN|TOL": max over rows <= first row + TOL |first|.
 The reference values and their sources are given where the test is defined
 (tests/CMakeLists.txt). Exits non-zero on any failed check.
 """
@@ -140,6 +148,58 @@ def check_relation(rows, spec):
     return ok
 
 
+def oscillation(rows, column, t0):
+    data = [(float(r["time"]), float(r[column])) for r in rows
+            if float(r["time"]) >= t0]
+    values = [v for _, v in data]
+    mean = 0.5 * (max(values) + min(values))
+    amplitude = 0.5 * (max(values) - min(values))
+    crossings = []
+    for (ta, a), (tb, b) in zip(data[:-1], data[1:]):
+        if a < mean <= b:
+            crossings.append(ta + (mean - a) / (b - a) * (tb - ta))
+    frequency = float("nan")
+    if len(crossings) >= 2:
+        frequency = (len(crossings) - 1) / (crossings[-1] - crossings[0])
+    return mean, amplitude, frequency, len(crossings) - 1
+
+
+def check_oscillation(rows, spec):
+    column, t0, mean_ref, amp_ref, freq_ref, tol = spec.split("|")
+    tols = [float(x) for x in tol.split(",")]
+    if len(tols) == 1:
+        tols = tols * 3
+    mean, amp, freq, periods = oscillation(rows, column, float(t0))
+    mean_ref, amp_ref, freq_ref = float(mean_ref), float(amp_ref), float(freq_ref)
+    ok = True
+    for name, v, ref, limit in (
+            ("mean", mean, mean_ref, tols[0] * abs(amp_ref)),
+            ("amplitude", amp, amp_ref, tols[1] * abs(amp_ref)),
+            ("frequency", freq, freq_ref, tols[2] * abs(freq_ref))):
+        good = abs(v - ref) <= limit
+        ok = ok and good
+        print("%-4s %-24s %-9s t>=%-8s value=%-14.8g reference=%-14.8g "
+              "error=%.3e (rel %.3e) tolerance=%.3e (%d periods)"
+              % ("PASS" if good else "FAIL", column, name, t0, v, ref,
+                 abs(v - ref), abs(v - ref) / abs(ref) if ref else float("inf"),
+                 limit, periods))
+    return ok
+
+
+def check_no_growth(rows, spec):
+    column, tol = spec.split("|")
+    values = [float(r[column]) for r in rows]
+    growth = max(values) - values[0]
+    limit = float(tol) * abs(values[0])
+    ok = growth <= limit
+    print("%s %-24s max - first = %.4g (relative %.3e), tolerance %.4g; "
+          "min - first = %.4g"
+          % ("PASS" if ok else "FAIL", column, growth,
+             growth / abs(values[0]) if values[0] else float("inf"), limit,
+             min(values) - values[0]))
+    return ok
+
+
 def scene_arguments(doc):
     """The options every scene-running test tool takes."""
     p = argparse.ArgumentParser(description=doc,
@@ -158,6 +218,8 @@ def main():
     p.add_argument("--check", action="append", default=[])
     p.add_argument("--series", action="append", default=[])
     p.add_argument("--relation", action="append", default=[])
+    p.add_argument("--oscillation", action="append", default=[])
+    p.add_argument("--no-growth", action="append", default=[])
     p.add_argument("--expect-status", default="completed")
     p.add_argument("--expect-exit-code", type=int, default=None)
     p.add_argument("--expect-file", action="append", default=[],
@@ -189,7 +251,7 @@ def main():
         ok = ok and present
         print("%s file %s %s" % ("PASS" if present else "FAIL", f,
                                  "exists" if present else "is missing"))
-    if a.check or a.series or a.relation:
+    if a.check or a.series or a.relation or a.oscillation or a.no_growth:
         rows = read_csv(os.path.join(a.output_dir, "functionals.csv"))
         for spec in a.check:
             ok = check(rows, spec) and ok
@@ -197,6 +259,10 @@ def main():
             ok = check_series(rows, spec) and ok
         for spec in a.relation:
             ok = check_relation(rows, spec) and ok
+        for spec in a.oscillation:
+            ok = check_oscillation(rows, spec) and ok
+        for spec in a.no_growth:
+            ok = check_no_growth(rows, spec) and ok
     sys.exit(0 if ok else 1)
 
 

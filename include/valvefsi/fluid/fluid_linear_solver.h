@@ -40,8 +40,10 @@ namespace valvefsi
     std::string  rebuild             = "adaptive";
     unsigned int rebuild_iterations  = 50;
 
+    /// @p default_solver: the default of Solver (gmres or direct).
     static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    declare_parameters(dealii::ParameterHandler &prm,
+                       const std::string        &default_solver = "gmres");
 
     void
     parse_parameters(dealii::ParameterHandler &prm);

@@ -1,0 +1,97 @@
+#ifndef valvefsi_wall_wall_component_h
+#define valvefsi_wall_wall_component_h
+
+#include <deal.II/base/mpi_remote_point_evaluation.h>
+
+#include <valvefsi/core/component.h>
+#include <valvefsi/postprocess/field_output.h>
+#include <valvefsi/wall/solid_material.h>
+#include <valvefsi/wall/solid_solver.h>
+#include <valvefsi/wall/wall_parameters.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace valvefsi
+{
+  /**
+   * The component "wall": a hyperelastic solid (the artery wall, or the
+   * body of a solid benchmark). Without a fluid in the scene it is solved
+   * alone by SolidSolver on all cells of the mesh.
+   *
+   * Functionals: ux(<name>), uy(<name>)[, uz(<name>)] at the Displacement
+   * points (reference coordinates) and, with Energy, strain_energy,
+   * kinetic_energy and energy.
+   */
+  template <int dim>
+  class WallComponent : public Component<dim>
+  {
+  public:
+    explicit WallComponent(const SceneContext<dim> &context);
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm, const InputFile &input);
+
+    std::string
+    name() const override;
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm) override;
+
+    void
+    setup() override;
+
+    void
+    initialize(const double t0) override;
+
+    SolveReport
+    solve_steady() override;
+
+    SolveReport
+    predict(const TimeStepInfo &step) override;
+
+    SolveReport
+    solve_step(const TimeStepInfo &step) override;
+
+    void
+    accept_step(const TimeStepInfo &step) override;
+
+    void
+    reject_step() override;
+
+    FunctionalValues
+    functionals(const TimeStepInfo &step) override;
+
+    void
+    write_output(const unsigned int output_index,
+                 const double       time,
+                 const std::string &suffix) override;
+
+    std::map<std::string, unsigned long long>
+    n_dofs() const override;
+
+    std::map<std::string, double>
+    phase_times() const override;
+
+  private:
+    struct NamedPoint
+    {
+      std::string        name;
+      dealii::Point<dim> point;
+    };
+
+    const SceneContext<dim>                            &context;
+    WallParameters                                      params;
+    std::unique_ptr<SolidMaterial<dim>>                 material;
+    WallBoundaryData<dim>                               boundary_data;
+    std::unique_ptr<SolidSolver<dim>>                   solver;
+    std::unique_ptr<FieldOutput<dim>>                   output;
+    std::vector<NamedPoint>                             points;
+    std::unique_ptr<Expression<dim>>                    exact;
+    dealii::Utilities::MPI::RemotePointEvaluation<dim>  point_cache;
+    bool                                                points_ready = false;
+  };
+} // namespace valvefsi
+
+#endif
