@@ -69,3 +69,39 @@ valvefsi_test(NAME csm/turek-hron-csm1-np2 LABEL quick NP 2 COMMAND
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/turek-hron-csm1.prm
   --set Output/Format=none
   --output-dir ${OUT}/csm1-np2 --b-np 2 --all 1e-8 --floor 1e-6)
+
+# --- Conforming fluid-wall FSI (one velocity field, Hsu et al. 2015) -------
+# Thick-walled tube under a static internal pressure: radial displacement
+# against the Lame solution (small strain, plane strain), < 2 % at the
+# inner, middle (at 45 degrees: u_r(1.15)/sqrt(2) = 2.5706e-4 per
+# component) and outer radius.
+valvefsi_test(NAME fsi/lame-tube LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/lame-tube.prm --output-dir ${OUT}/lame-tube
+  --check "ux(inner):3.9377e-4:0.02" --check "ux(outer):3.4290e-4:0.02"
+  --check "ux(diagonal):2.5706e-4:0.02" --check "uy(diagonal):2.5706e-4:0.02")
+# np = 2 against np = 1 (a shorter run).
+valvefsi_test(NAME fsi/lame-tube-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${TPRM}/lame-tube.prm
+  --set "Time/End time=0.02"
+  --output-dir ${OUT}/lame-tube-np2 --b-np 2 --all 1e-6 --floor 1e-5)
+# Strong added mass (rho_s = rho_f, thin wall, dt = 1e-4): completes, the
+# coupled residual reaches 1e-6 of the predictor's in at most 5 passes at
+# every step, and the wall's radial displacement stays below twice the
+# static thin-wall value P R^2 / (E h) = 0.0235.
+valvefsi_test(NAME fsi/added-mass LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/artery-added-mass.prm --output-dir ${OUT}/added-mass
+  --check "coupling_passes:0:5:abs:max"
+  --check "coupling_residual:0:1e-6:abs:max"
+  --check "ux(inlet):0:0.047:abs:absmax"
+  --check "ux(middle):0:0.047:abs:absmax")
+# Rigid-wall switch: the same scene without the wall runs the fluid alone
+# in the lumen and allocates nothing for the wall or the mesh motion.
+valvefsi_test(NAME fsi/rigid-wall-switch LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/artery-added-mass.prm --output-dir ${OUT}/rigid-wall
+  --set "Scene/Components=fluid" --set "Time/End time=0.001"
+  --expect-no-dofs wall --expect-no-dofs "mesh motion"
+  --check "Q(inflow):0:1e30:abs")

@@ -55,6 +55,25 @@ namespace valvefsi
                       Selection("quiet|normal|verbose"),
                       "'quiet': only errors; 'normal': one line per step; "
                       "'verbose': also every Newton iteration.");
+    prm.enter_subsection("Coupling");
+    prm.declare_entry(
+      "Iterations",
+      "1",
+      Integer(1),
+      "Block-iterative coupling of a time step (Hsu et al. 2015, Sec. 4): "
+      "at most this many passes over the components (fluid with a "
+      "conforming wall, then mesh motion, ...), each solving its equations "
+      "with the others' latest iterates.");
+    prm.declare_entry(
+      "Tolerance",
+      "0",
+      Double(0),
+      "Stop the passes when the coupled residual (the fluid's full nonlinear "
+      "residual on the moved mesh) is below this fraction of the residual of "
+      "the step's predictor; 0: always make Iterations passes. The "
+      "residual of every pass is reported (verbose) and the last one in the "
+      "progress line.");
+    prm.leave_subsection();
     prm.leave_subsection();
 
     prm.enter_subsection("Output");
@@ -91,6 +110,10 @@ namespace valvefsi
     output_directory    = prm.get("Output directory");
     const std::string v = prm.get("Verbosity");
     verbosity           = v == "quiet" ? 0 : (v == "normal" ? 1 : 2);
+    prm.enter_subsection("Coupling");
+    coupling_iterations = prm.get_integer("Iterations");
+    coupling_tolerance  = prm.get_double("Tolerance");
+    prm.leave_subsection();
     prm.leave_subsection();
     prm.enter_subsection("Output");
     output_format   = prm.get("Format");
@@ -253,6 +276,12 @@ namespace valvefsi
       all.push_back(c.get());
     for (auto &c : components)
       c->connect(all);
+    solve_sequence = all;
+    std::stable_sort(solve_sequence.begin(),
+                     solve_sequence.end(),
+                     [](const auto *a, const auto *b) {
+                       return a->solve_order() < b->solve_order();
+                     });
     for (auto &c : components)
       c->setup();
   }
@@ -264,6 +293,11 @@ namespace valvefsi
   Simulation<dim>::record(const TimeStepInfo &step)
   {
     FunctionalValues values;
+    if (scene.coupling_iterations > 1 && !step.steady)
+      {
+        values.emplace_back("coupling_passes", last_passes);
+        values.emplace_back("coupling_residual", last_coupled_residual);
+      }
     for (auto &c : components)
       {
         const auto v = c->functionals(step);
@@ -326,6 +360,7 @@ namespace valvefsi
     run.add("dofs", dofs_json);
     run.add("nonlinear_iterations",
             static_cast<unsigned long long>(nonlinear_iterations));
+    run.add("coupling_passes", coupling_passes);
     run.add("linear_iterations",
             static_cast<unsigned long long>(linear_iterations));
     run.add("wall_time", wall);
@@ -499,24 +534,62 @@ namespace valvefsi
                         failed = r;
                       }
                   }
-                unsigned int newton = 0, lin = 0;
-                double       res = 0;
-                for (auto &c : components)
+                unsigned int newton = 0, lin = 0, passes = 0;
+                double       res = 0, coupled = -1, reference = -1;
+                for (unsigned int k = 1;
+                     ok && k <= scene.coupling_iterations;
+                     ++k)
                   {
-                    if (!ok)
-                      break;
-                    const auto r = c->solve_step(step);
-                    newton += r.nonlinear_iterations;
-                    lin += r.linear_iterations;
-                    res = r.final_residual;
-                    // Unconverged steps may be accepted by the component
-                    // (Nonlinear solver/Accept unconverged steps).
-                    if (!r.accepted)
+                    ++passes;
+                    for (auto *c : solve_sequence)
                       {
-                        ok     = false;
-                        failed = r;
+                        const auto r = c->solve_step(step);
+                        newton += r.nonlinear_iterations;
+                        lin += r.linear_iterations;
+                        if (r.nonlinear_iterations > 0)
+                          res = r.final_residual;
+                        if (k == 1 && r.initial_residual > reference)
+                          reference = r.initial_residual;
+                        // Unconverged steps may be accepted by the component
+                        // (Nonlinear solver/Accept unconverged steps).
+                        if (!r.accepted)
+                          {
+                            ok     = false;
+                            failed = r;
+                            break;
+                          }
                       }
+                    if (!ok || scene.coupling_iterations == 1)
+                      break;
+                    // the coupled residual after the mesh moved
+                    coupled = 0;
+                    for (auto *c : solve_sequence)
+                      {
+                        const double r = c->coupling_residual(step);
+                        if (r >= 0)
+                          coupled += r * r;
+                      }
+                    coupled = std::sqrt(coupled);
+                    if (scene.verbosity >= 2)
+                      pout << "    coupling pass " << k << ": |R| = "
+                           << std::scientific << std::setprecision(3)
+                           << coupled << " (" << coupled / reference
+                           << " of the predictor's)" << std::defaultfloat
+                           << std::endl;
+                    if (!std::isfinite(coupled))
+                      {
+                        ok             = false;
+                        failed.message = "the coupled residual is not a "
+                                         "number";
+                        break;
+                      }
+                    if (scene.coupling_tolerance > 0 &&
+                        coupled <= scene.coupling_tolerance * reference)
+                      break;
                   }
+                coupling_passes += passes;
+                last_passes           = passes;
+                last_coupled_residual = reference > 0 ? coupled / reference : 0;
                 nonlinear_iterations += newton;
                 linear_iterations += lin;
                 if (!ok)
@@ -547,8 +620,12 @@ namespace valvefsi
                      << "  t = " << std::setprecision(6) << std::defaultfloat
                      << step.t_new << "  Newton " << newton << "  linear "
                      << lin << "  |R| " << std::scientific
-                     << std::setprecision(2) << res << std::defaultfloat << "  "
-                     << std::fixed << std::setprecision(2)
+                     << std::setprecision(2) << res << std::defaultfloat;
+                if (scene.coupling_iterations > 1)
+                  pout << "  coupling " << passes << " |R_c| " << std::scientific
+                       << std::setprecision(2) << coupled / reference
+                       << std::defaultfloat;
+                pout << "  " << std::fixed << std::setprecision(2)
                      << step_timer.wall_time() << " s" << std::defaultfloat;
                 for (const auto &c : components)
                   {

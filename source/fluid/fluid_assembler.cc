@@ -38,6 +38,17 @@ namespace valvefsi
 
 
   template <int dim>
+  void
+  FluidAssembler<dim>::set_wall(const ConformingWall<dim> *wall,
+                                const dealii::Mapping<dim> *reference)
+  {
+    this->wall        = wall;
+    reference_mapping = reference;
+  }
+
+
+
+  template <int dim>
   const dealii::Quadrature<dim> &
   FluidAssembler<dim>::quadrature() const
   {
@@ -144,6 +155,16 @@ namespace valvefsi
         dealii::update_JxW_values | dealii::update_quadrature_points |
         dealii::update_normal_vectors | dealii::update_inverse_jacobians);
 
+    std::unique_ptr<dealii::FEValues<dim>> wall_values;
+    if (wall != nullptr)
+      wall_values = std::make_unique<dealii::FEValues<dim>>(
+        *reference_mapping,
+        fe_scalar,
+        cell_quadrature,
+        dealii::update_values | dealii::update_gradients |
+          dealii::update_JxW_values | dealii::update_quadrature_points);
+    std::vector<std::array<double, dim + 1>> W;
+
     LocalSystem<dim> local(n_s);
     for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
       {
@@ -201,6 +222,14 @@ namespace valvefsi
     const double *mesh_data = fields.mesh_velocity != nullptr ?
                                 (*fields.mesh_velocity).trilinos_vector()[0] :
                                 nullptr;
+    const double *wall_data =
+      fields.wall_displacement != nullptr ?
+        (*fields.wall_displacement).trilinos_vector()[0] :
+        nullptr;
+    Assert(wall == nullptr || wall_data != nullptr,
+           dealii::ExcInternalError());
+    if (wall != nullptr)
+      W.resize(n_s);
     Assert(fields.rate == nullptr ||
              fields.rate->trilinos_vector().Map().SameAs(
                fields.state->trilinos_vector().Map()),
@@ -241,17 +270,44 @@ namespace valvefsi
               fields.mesh_velocity != nullptr ? mesh_values[i] : 0.0;
           }
 
-        fe_values.reinit(
-          static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
-            cell));
         if (with_matrix)
           local.matrix = 0;
         local.residual = 0;
         std::fill(Rv.begin(), Rv.end(), 0.0);
         if (with_matrix)
           std::fill(K.begin(), K.end(), 0.0);
+        const bool wall_cell =
+          wall != nullptr && wall->is_wall_cell(cell->material_id());
+        if (wall_cell)
+          {
+            // The wall: d at t_{n+alpha_f}, v = u_{n+alpha_f}, a = the rate
+            // at t_{n+alpha_m}, on the undeformed configuration.
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              {
+                const auto ci          = fe.system_to_component_index(i);
+                W[ci.second][ci.first] = wall_data[lid[i]];
+              }
+            wall_values->reinit(
+              static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
+                cell));
+            typename SolidCellAssembler<dim>::CellFields wf;
+            wf.displacement = &W;
+            wf.velocity     = &U;
+            wf.acceleration = fields.rate != nullptr ? &D : nullptr;
+            wall->cell_assembler().add_cell(*wall_values,
+                                            wf,
+                                            options.wall_factors,
+                                            n_c,
+                                            with_matrix,
+                                            Rv,
+                                            K);
+          }
+        else
+          fe_values.reinit(
+            static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
+              cell));
 
-        for (unsigned int q = 0; q < n_q; ++q)
+        for (unsigned int q = 0; q < (wall_cell ? 0 : n_q); ++q)
           {
             for (unsigned int a = 0; a < n_s; ++a)
               {
@@ -488,8 +544,8 @@ namespace valvefsi
                     local(ci, a, cj, b) += k[a];
                 }
 
-        // Boundary terms.
-        if (cell->at_boundary())
+        // Boundary terms (of the fluid's conditions, on fluid cells).
+        if (cell->at_boundary() && !wall_cell)
           for (const unsigned int f : cell->face_indices())
             {
               if (!cell->face(f)->at_boundary())

@@ -95,8 +95,12 @@ namespace valvefsi
   FluidComponent<dim>::connect(const std::vector<Component<dim> *> &components)
   {
     for (auto *c : components)
-      if (auto *k = dynamic_cast<const MeshKinematics<dim> *>(c))
-        kinematics = k;
+      {
+        if (auto *k = dynamic_cast<const MeshKinematics<dim> *>(c))
+          kinematics = k;
+        if (auto *w = dynamic_cast<const ConformingWall<dim> *>(c))
+          wall = w;
+      }
   }
 
 
@@ -127,6 +131,7 @@ namespace valvefsi
       }
     solver = std::make_unique<FluidSolver<dim>>(
       context, params, linear_params, geometry, by_id);
+    solver->set_wall(wall);
     {
       dealii::TimerOutput::Scope scope(context.timer, "fluid: setup");
       solver->setup();
@@ -236,6 +241,38 @@ namespace valvefsi
     return {{"fluid assembly", solver->assembly_time},
             {"fluid preconditioner setup", solver->linear_solver().setup_time},
             {"fluid linear solve", solver->linear_solver().solve_time}};
+  }
+
+
+
+  template <int dim>
+  double
+  FluidComponent<dim>::coupling_residual(const TimeStepInfo &step)
+  {
+    return solver->coupling_residual(step);
+  }
+
+
+
+  template <int dim>
+  const dealii::DoFHandler<dim> &
+  FluidComponent<dim>::wall_dof_handler() const
+  {
+    return solver->dof_handler();
+  }
+
+  template <int dim>
+  const dealii::TrilinosWrappers::MPI::Vector &
+  FluidComponent<dim>::wall_displacement() const
+  {
+    return solver->wall_displacement();
+  }
+
+  template <int dim>
+  const dealii::Mapping<dim> &
+  FluidComponent<dim>::wall_reference_mapping() const
+  {
+    return *geometry.reference;
   }
 
 

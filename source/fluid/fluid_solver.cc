@@ -64,6 +64,55 @@ namespace valvefsi
     dealii::DoFTools::make_hanging_node_constraints(dofs, hanging);
     hanging.close();
 
+    if (wall != nullptr)
+      {
+        check_input(context.time.mode == TimeParameters::Mode::transient,
+                    "Time",
+                    "Mode",
+                    "a scene with a fluid and a wall is solved in time (the "
+                    "wall's displacement is integrated from the velocity); "
+                    "use Mode = transient and run to a steady state.");
+        // Pressure unknowns touched by no fluid cell (every cell touching a
+        // locally active DoF is owned or ghost).
+        std::set<dealii::types::global_dof_index> fluid_pressure, candidates;
+        std::vector<dealii::types::global_dof_index> local(
+          fe.n_dofs_per_cell());
+        for (const auto &cell : dofs.active_cell_iterators())
+          if (!cell->is_artificial())
+            {
+              cell->get_dof_indices(local);
+              const bool is_wall = wall->is_wall_cell(cell->material_id());
+              for (unsigned int i = 0; i < local.size(); ++i)
+                if (fe.system_to_component_index(i).first == dim)
+                  (is_wall ? candidates : fluid_pressure).insert(local[i]);
+            }
+        wall_pressure_dofs.clear();
+        for (const auto i : candidates)
+          if (fluid_pressure.count(i) == 0)
+            wall_pressure_dofs.push_back(i);
+        // Boundaries without fluid faces belong to the wall.
+        std::vector<double> has_fluid_face;
+        std::vector<dealii::types::boundary_id> ids;
+        for (const auto &b : bcs)
+          ids.push_back(b.first);
+        has_fluid_face.assign(ids.size(), 0.0);
+        for (const auto &cell : dofs.active_cell_iterators())
+          if (cell->is_locally_owned() && cell->at_boundary() &&
+              !wall->is_wall_cell(cell->material_id()))
+            for (const auto f : cell->face_indices())
+              if (cell->face(f)->at_boundary())
+                for (unsigned int k = 0; k < ids.size(); ++k)
+                  if (ids[k] == cell->face(f)->boundary_id())
+                    has_fluid_face[k] = 1.0;
+        dealii::Utilities::MPI::max(has_fluid_face, comm, has_fluid_face);
+        for (unsigned int k = 0; k < ids.size(); ++k)
+          if (has_fluid_face[k] == 0.0)
+            {
+              bcs.erase(ids[k]);
+              const_bcs.erase(ids[k]);
+            }
+      }
+
     // Pressure pin: the pressure node closest to the given point.
     has_pin = params.pressure_constraint == "point";
     if (has_pin)
@@ -132,6 +181,7 @@ namespace valvefsi
           zero_constraints,
           fe.component_mask(velocities));
     add_slip_constraints(zero_constraints);
+    add_wall_constraints(zero_constraints);
     if (has_pin && relevant.is_element(pinned_dof) &&
         !zero_constraints.is_constrained(pinned_dof))
       zero_constraints.add_line(pinned_dof);
@@ -167,6 +217,11 @@ namespace valvefsi
 
     fluid_assembler = std::make_unique<FluidAssembler<dim>>(
       params, *geometry.step, dofs, const_bcs, context.constants);
+    fluid_assembler->set_wall(wall, geometry.reference);
+    for (auto *v : {&wall_d_old, &wall_d_new})
+      v->reinit(owned, comm);
+    for (auto *v : {&wall_d_step, &wall_d_current})
+      v->reinit(owned, relevant, comm);
     constraints_time = -1e300;
 
     if (geometry.kinematics != nullptr)
@@ -257,6 +312,7 @@ namespace valvefsi
               }
         }
     add_slip_constraints(nonzero_constraints);
+    add_wall_constraints(nonzero_constraints);
     // (the pressure pin is not in these constraints: set_pin() sets its value)
     nonzero_constraints.close();
     constraints_time = time;
@@ -307,6 +363,42 @@ namespace valvefsi
         dealii::VectorTools::compute_nonzero_tangential_flux_constraints(
           dofs, 0, tangential, functions, constraints, *geometry.reference);
       }
+  }
+
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::set_wall(const ConformingWall<dim> *w)
+  {
+    wall = w;
+  }
+
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::add_wall_constraints(
+    dealii::AffineConstraints<double> &constraints) const
+  {
+    if (wall == nullptr)
+      return;
+    const dealii::FEValuesExtractors::Vector velocities(0);
+    const auto                              &data = wall->boundary_data();
+    for (const auto &b : data.displacement) // 'fixed': no velocity
+      dealii::VectorTools::interpolate_boundary_values(
+        *geometry.reference,
+        dofs,
+        b.first,
+        dealii::Functions::ZeroFunction<dim>(dim + 1),
+        constraints,
+        fe.component_mask(velocities));
+    if (!data.slide.empty())
+      dealii::VectorTools::compute_no_normal_flux_constraints(
+        dofs, 0, data.slide, constraints, *geometry.reference);
+    for (const auto i : wall_pressure_dofs)
+      if (constraints.can_store_line(i) && !constraints.is_constrained(i))
+        constraints.add_line(i);
   }
 
 
@@ -509,6 +601,22 @@ namespace valvefsi
     work.equ(1.0 - s.alpha_m, old_rate);
     work.add(s.alpha_m, new_rate);
     rate_ghosted = work;
+
+    if (wall != nullptr)
+      {
+        // d_{n+1} = d_n + dt u_n + dt^2 ((1/2 - beta) a_n + beta a_{n+1})
+        const double b    = 1.0 + s.alpha_m - s.alpha_f;
+        const double beta = 0.25 * b * b;
+        const double dt   = step->dt;
+        wall_d_new        = wall_d_old;
+        wall_d_new.add(dt, old_solution, dt * dt * (0.5 - beta), old_rate);
+        wall_d_new.add(dt * dt * beta, new_rate);
+        for (const auto l : pressure_local)
+          wall_d_new.begin()[l] = 0;
+        work.equ(1.0 - s.alpha_f, wall_d_old);
+        work.add(s.alpha_f, wall_d_new);
+        wall_d_step = work;
+      }
   }
 
 
@@ -536,6 +644,18 @@ namespace valvefsi
         options.cm   = step->scheme.alpha_m / (step->scheme.gamma * step->dt);
         options.dt   = step->dt;
         options.time = step->t_alpha_f();
+        if (wall != nullptr)
+          {
+            const auto  &sc   = step->scheme;
+            const double b    = 1.0 + sc.alpha_m - sc.alpha_f;
+            const double beta = 0.25 * b * b;
+            fields.wall_displacement = &wall_d_step;
+            options.wall_factors.cd =
+              sc.alpha_f * beta * step->dt / sc.gamma;
+            options.wall_factors.cv = sc.alpha_f;
+            options.wall_factors.ca = options.cm;
+            wall->set_time(options.time);
+          }
       }
     else
       options.time = current_time;
@@ -686,6 +806,8 @@ namespace valvefsi
     output_state = new_state;
     output_rate  = new_rate;
     current_time = step->t_new;
+    if (wall != nullptr)
+      wall_d_current = wall_d_new;
   }
 
 
@@ -736,6 +858,7 @@ namespace valvefsi
   SolveReport
   FluidSolver<dim>::solve_step(const TimeStepInfo &step)
   {
+    follow_mesh(step);
     return newton(&step);
   }
 
@@ -751,6 +874,43 @@ namespace valvefsi
     old_solution = iterate;
     old_rate     = new_rate;
     old_pressure = new_state; // u_{n+1}, p_{n+1} from update_state()
+    if (wall != nullptr)
+      wall_d_old = wall_d_new;
+  }
+
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::follow_mesh(const TimeStepInfo &step)
+  {
+    if (geometry.kinematics == nullptr ||
+        geometry.kinematics->version() == mesh_version)
+      return;
+    update_mesh_velocity();
+    make_constraints(step.t_new);
+    nonzero_constraints.distribute(iterate);
+    set_pin(&step);
+  }
+
+
+
+  template <int dim>
+  double
+  FluidSolver<dim>::coupling_residual(const TimeStepInfo &step)
+  {
+    follow_mesh(step);
+    compute_fields(&step);
+    return assemble_residual(&step, false);
+  }
+
+
+
+  template <int dim>
+  const dealii::TrilinosWrappers::MPI::Vector &
+  FluidSolver<dim>::wall_displacement() const
+  {
+    return wall_d_current;
   }
 
 

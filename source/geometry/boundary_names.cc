@@ -26,6 +26,8 @@ namespace valvefsi
   {
     if (dealii::Utilities::trim(generator) == "pipe")
       return "inflow:0, outflow:1, wall:2";
+    if (dealii::Utilities::trim(generator) == "artery")
+      return "inflow:0, outflow:1, outer:2, ring:3, lumen:4";
     return "";
   }
 

@@ -6,6 +6,8 @@
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/geometry/mesh_factory.h>
 
+#include <algorithm>
+
 #include <fstream>
 
 namespace valvefsi
@@ -35,7 +37,10 @@ namespace valvefsi
         "GridGenerator::generate_from_name_and_arguments), or one of "
         "ValveFSI's generators: 'pipe' (3D O-grid tube, subsection Pipe; "
         "boundary ids 0 inflow, 1 outflow, 2 wall, named so when Boundary "
-        "names is empty; Generator arguments are ignored).");
+        "names is empty; Generator arguments are ignored) and 'artery' (the "
+        "pipe's lumen inside a conforming wall of material id 1 when the "
+        "scene has a wall component; ids 0 inflow, 1 outflow, 2 outer, 3 "
+        "ring, 4 lumen).");
       prm.declare_entry(
         "Generator arguments",
         "0: 1: true",
@@ -110,6 +115,14 @@ namespace valvefsi
     prm.leave_subsection();
     prm.leave_subsection();
     pipe.parse_parameters(prm);
+    pipe.artery = generator == "artery";
+    prm.enter_subsection("Scene");
+    {
+      const auto c =
+        dealii::Utilities::split_string_list(prm.get("Components"), ',');
+      pipe.with_wall = std::find(c.begin(), c.end(), "wall") != c.end();
+    }
+    prm.leave_subsection();
     if (source == "generator")
       boundary_names = boundary_names_or_default(boundary_names, generator);
     check_input(source != "file" || !mesh_file.empty(),
@@ -178,7 +191,8 @@ namespace valvefsi
               const BoundaryNames                               &names,
               const ExpressionConstants                         &constants)
   {
-    if (params.source == "generator" && params.generator == "pipe")
+    if (params.source == "generator" &&
+        (params.generator == "pipe" || params.generator == "artery"))
       make_pipe(tria, params.pipe);
     else if (params.source == "generator")
       {
@@ -206,9 +220,15 @@ namespace valvefsi
     std::string mesh_list;
     for (const auto id : mesh_ids)
       mesh_list += (mesh_list.empty() ? "" : " ") + std::to_string(id);
+    // (the artery's default names include the surfaces of both variants:
+    // with a wall 'lumen' is interior, without one 'outer' and 'ring' do
+    // not exist)
+    const bool optional_surfaces =
+      params.source == "generator" && params.generator == "artery";
     for (const auto id : named_ids)
-      check_input(std::find(mesh_ids.begin(), mesh_ids.end(), id) !=
-                    mesh_ids.end(),
+      check_input(optional_surfaces ||
+                    std::find(mesh_ids.begin(), mesh_ids.end(), id) !=
+                      mesh_ids.end(),
                   "Geometry",
                   "Boundary names",
                   "the boundary '" + names.name_of(id) + "' has id " +

@@ -37,6 +37,15 @@ namespace valvefsi
                       "Ratio of the thickness of the layer at the wall to "
                       "that of the innermost layer (< 1 clusters cells toward "
                       "the wall).");
+    prm.declare_entry("Wall thickness",
+                      "0.15",
+                      Double(0),
+                      "Generator 'artery': thickness of the wall around the "
+                      "lumen (the paper's artery: 0.15 cm).");
+    prm.declare_entry("Wall cells",
+                      "2",
+                      Integer(1, 100),
+                      "Generator 'artery': cell layers through the wall.");
     prm.declare_entry("Core size",
                       "0.4",
                       Double(0.05, 0.69),
@@ -59,6 +68,8 @@ namespace valvefsi
     axial_cells  = prm.get_integer("Axial cells");
     wall_grading = prm.get_double("Wall grading");
     core_size    = prm.get_double("Core size");
+    wall_thickness = prm.get_double("Wall thickness");
+    wall_cells     = prm.get_integer("Wall cells");
     prm.leave_subsection();
     prm.leave_subsection();
   }
@@ -140,6 +151,24 @@ namespace valvefsi
                        point(i + 1, j),
                        point(i + 1, j + 1));
         }
+      if (p.artery && p.with_wall)
+        for (unsigned int side = 0; side < 4; ++side)
+          {
+            const double c = std::cos(side * M_PI / 2),
+                         s = std::sin(side * M_PI / 2);
+            const auto point = [&](const unsigned int i, const unsigned int j) {
+              const double theta = (-1.0 + 2.0 * i / n) * M_PI / 4;
+              const double r = p.radius + p.wall_thickness * j / p.wall_cells;
+              const Point<2> q(r * std::cos(theta), r * std::sin(theta));
+              return Point<2>(c * q[0] - s * q[1], s * q[0] + c * q[1]);
+            };
+            for (unsigned int j = 0; j < p.wall_cells; ++j)
+              for (unsigned int i = 0; i < n; ++i)
+                add_quad(point(i, j),
+                         point(i, j + 1),
+                         point(i + 1, j),
+                         point(i + 1, j + 1));
+          }
       dealii::SubCellData       subcell;
       std::vector<unsigned int> considered;
       dealii::GridTools::delete_duplicated_vertices(
@@ -177,18 +206,37 @@ namespace valvefsi
             if (std::max(std::abs(c[0]), std::abs(c[1])) > ring)
               cell->set_all_manifold_ids(2);
           }
+        const auto radius = [](const dealii::Point<3> &x) {
+          return std::sqrt(x[0] * x[0] + x[1] * x[1]);
+        };
+        // (a wall cell has all its vertices on or outside the lumen's
+        // radius; its straight-sided center may lie inside)
+        const auto is_wall = [&](const auto &cell) {
+          for (const auto v : cell->vertex_indices())
+            if (radius(cell->vertex(v)) < params.radius * (1 - 1e-10))
+              return false;
+          return true;
+        };
+        for (const auto &cell : pipe.active_cell_iterators())
+          if (params.artery && is_wall(cell))
+            {
+              cell->set_material_id(1);
+              cell->set_all_manifold_ids(1);
+            }
         for (const auto &cell : pipe.active_cell_iterators())
           for (const auto f : cell->face_indices())
             if (cell->face(f)->at_boundary())
               {
-                const auto z = cell->face(f)->center()[2];
+                const auto z    = cell->face(f)->center()[2];
+                const bool wall = cell->material_id() == 1;
                 if (std::abs(z) < tol)
-                  cell->face(f)->set_boundary_id(0);
+                  cell->face(f)->set_boundary_id(wall ? 3 : 0);
                 else if (std::abs(z - params.length) < tol)
-                  cell->face(f)->set_boundary_id(1);
+                  cell->face(f)->set_boundary_id(wall ? 3 : 1);
                 else
                   {
-                    cell->face(f)->set_boundary_id(2);
+                    cell->face(f)->set_boundary_id(
+                      !params.artery ? 2 : (wall ? 2 : 4));
                     cell->face(f)->set_all_manifold_ids(1);
                   }
               }

@@ -167,6 +167,58 @@ namespace valvefsi
 
 
   template <int dim>
+  unsigned int
+  MeshMotionComponent<dim>::solve_order() const
+  {
+    // Following a conforming wall: move the mesh after the fluid-wall solve
+    // of each coupling pass.
+    return wall != nullptr ? 2 : order();
+  }
+
+
+
+  template <int dim>
+  void
+  MeshMotionComponent<dim>::connect(
+    const std::vector<Component<dim> *> &components)
+  {
+    for (auto *c : components)
+      {
+        if (auto *k = dynamic_cast<const WallKinematics<dim> *>(c))
+          wall_kinematics = k;
+        if (auto *w = dynamic_cast<const ConformingWall<dim> *>(c))
+          wall = w;
+      }
+    if (wall_kinematics == nullptr)
+      wall = nullptr;
+    check_input(wall == nullptr || !prescribed,
+                "Mesh motion",
+                "Method",
+                "with a conforming wall the mesh follows the wall: use Method "
+                "= elastic.");
+  }
+
+
+
+  template <int dim>
+  void
+  MeshMotionComponent<dim>::add_wall_constraints(
+    dealii::AffineConstraints<double> &c,
+    const bool                         with_values) const
+  {
+    const auto &u = wall_kinematics->wall_displacement();
+    for (const auto &m : wall_dofs)
+      if (c.can_store_line(m.first) && !c.is_constrained(m.first))
+        {
+          c.add_line(m.first);
+          if (with_values)
+            c.set_inhomogeneity(m.first, u[m.second]);
+        }
+  }
+
+
+
+  template <int dim>
   void
   MeshMotionComponent<dim>::parse_parameters(dealii::ParameterHandler &prm)
   {
@@ -245,9 +297,75 @@ namespace valvefsi
     dealii::DoFTools::make_hanging_node_constraints(dofs, hanging);
     hanging.close();
 
+    // (following a wall, the constraints need the fluid's DoFs: they are
+    // made in initialize(), after every component's setup)
+    if (wall == nullptr)
+      make_homogeneous_constraints();
+    for (auto *v : {&d_old, &d_new, &v_old, &v_new, &work})
+      v->reinit(owned, comm);
+    for (auto *v : {&d_current, &v_current, &d_step, &v_step})
+      v->reinit(owned, relevant, comm);
+
+    if (!prescribed && wall == nullptr)
+      {
+        elastic = std::make_unique<ElasticMeshSolver<dim>>(dofs,
+                                                           *reference,
+                                                           params.elastic,
+                                                           comm);
+        elastic->setup(owned, relevant, hanging, homogeneous);
+      }
+    output = std::make_unique<FieldOutput<dim>>(context.output_directory,
+                                                "mesh",
+                                                context.output_format,
+                                                comm);
+  }
+
+
+
+  template <int dim>
+  void
+  MeshMotionComponent<dim>::make_homogeneous_constraints()
+  {
+    if (wall != nullptr)
+      {
+        // Mesh and fluid DoFs of the wall's cells (owned and ghost), matched
+        // through the cell-local numbering of the same FE_Q(k)^dim.
+        const auto &fluid_dofs = wall_kinematics->wall_dof_handler();
+        const auto &fluid_fe   = fluid_dofs.get_fe();
+        check_input(fluid_fe.degree == params.degree,
+                    "Mesh motion",
+                    "Degree",
+                    "the mesh follows the wall: its degree must be the "
+                    "fluid's (Degree = 0).");
+        std::vector<dealii::types::global_dof_index> mesh_local(
+          fe->n_dofs_per_cell()),
+          fluid_local(fluid_fe.n_dofs_per_cell());
+        std::set<dealii::types::global_dof_index> seen;
+        wall_dofs.clear();
+        auto fluid_cell = fluid_dofs.begin_active();
+        for (auto cell = dofs.begin_active(); cell != dofs.end();
+             ++cell, ++fluid_cell)
+          if (!cell->is_artificial() && wall->is_wall_cell(cell->material_id()))
+            {
+              cell->get_dof_indices(mesh_local);
+              fluid_cell->get_dof_indices(fluid_local);
+              for (unsigned int i = 0; i < mesh_local.size(); ++i)
+                if (seen.insert(mesh_local[i]).second)
+                  {
+                    const auto ci = fe->system_to_component_index(i);
+                    wall_dofs.emplace_back(
+                      mesh_local[i],
+                      fluid_local[fluid_fe.component_to_system_index(
+                        ci.first, ci.second)]);
+                  }
+            }
+      }
+
     homogeneous.clear();
     homogeneous.reinit(relevant);
     homogeneous.merge(hanging);
+    if (wall != nullptr)
+      add_wall_constraints(homogeneous, false);
     if (!prescribed)
       {
         for (const auto &b : boundary_data)
@@ -263,23 +381,6 @@ namespace valvefsi
       }
     homogeneous.close();
 
-    for (auto *v : {&d_old, &d_new, &v_old, &v_new, &work})
-      v->reinit(owned, comm);
-    for (auto *v : {&d_current, &v_current, &d_step, &v_step})
-      v->reinit(owned, relevant, comm);
-
-    if (!prescribed)
-      {
-        elastic = std::make_unique<ElasticMeshSolver<dim>>(dofs,
-                                                           *reference,
-                                                           params.elastic,
-                                                           comm);
-        elastic->setup(owned, relevant, hanging, homogeneous);
-      }
-    output = std::make_unique<FieldOutput<dim>>(context.output_directory,
-                                                "mesh",
-                                                context.output_format,
-                                                comm);
   }
 
 
@@ -303,6 +404,8 @@ namespace valvefsi
     constraints.clear();
     constraints.reinit(relevant);
     constraints.merge(hanging);
+    if (wall != nullptr)
+      add_wall_constraints(constraints, true);
     for (const auto &b : boundary_data)
       {
         b.second->function().set_time(t);
@@ -400,6 +503,14 @@ namespace valvefsi
   void
   MeshMotionComponent<dim>::initialize(const double t0)
   {
+    if (wall != nullptr && !elastic)
+      {
+        dealii::TimerOutput::Scope scope(context.timer, "mesh motion: setup");
+        make_homogeneous_constraints();
+        elastic = std::make_unique<ElasticMeshSolver<dim>>(
+          dofs, *reference, params.elastic, context.mpi_communicator);
+        elastic->setup(owned, relevant, hanging, homogeneous);
+      }
     dealii::TimerOutput::Scope scope(context.timer, "mesh motion: solve");
     compute_displacement(t0, d_new);
     // v_0 = dd/dt(t0) by a central difference of the data (the problem is
@@ -444,8 +555,31 @@ namespace valvefsi
     SolveReport                report;
     dealii::TimerOutput::Scope scope(context.timer, "mesh motion: solve");
     dealii::Timer              timer;
-    report.linear_iterations = compute_displacement(step.t_new, d_new);
-    last_iterations          = report.linear_iterations;
+    if (wall != nullptr)
+      {
+        // Following the wall: extrapolate d_n + dt v_n until the fluid-wall
+        // solve of the first coupling pass gives the wall's displacement.
+        d_new = d_old;
+        d_new.add(step.dt, v_old);
+        last_iterations = 0;
+      }
+    else
+      {
+        report.linear_iterations = compute_displacement(step.t_new, d_new);
+        last_iterations          = report.linear_iterations;
+      }
+    solve_time += timer.wall_time();
+    return finish_step(step, report);
+  }
+
+
+
+  template <int dim>
+  SolveReport
+  MeshMotionComponent<dim>::finish_step(const TimeStepInfo &step,
+                                        SolveReport         report)
+  {
+    dealii::Timer timer;
     // v_{n+1} = (d_{n+1} - d_n) / (gamma dt) - (1 - gamma) / gamma v_n
     const double gamma = step.scheme.gamma;
     v_new              = d_new;
@@ -477,10 +611,20 @@ namespace valvefsi
 
   template <int dim>
   SolveReport
-  MeshMotionComponent<dim>::solve_step(const TimeStepInfo &)
+  MeshMotionComponent<dim>::solve_step(const TimeStepInfo &step)
   {
-    // The mesh moves by prescribed data only: predict() did the work.
-    return SolveReport();
+    // Moved by data: predict() did the work.
+    if (wall == nullptr)
+      return SolveReport();
+    // Following the wall: the elastic problem with the wall's displacement
+    // on its cells (after the fluid-wall solve of this coupling pass).
+    SolveReport                report;
+    dealii::TimerOutput::Scope scope(context.timer, "mesh motion: solve");
+    dealii::Timer              timer;
+    report.linear_iterations = compute_displacement(step.t_new, d_new);
+    last_iterations          = report.linear_iterations;
+    solve_time += timer.wall_time();
+    return finish_step(step, report);
   }
 
 

@@ -48,23 +48,23 @@ namespace valvefsi
              context.boundary_names.ids(b.first, bsection, "Type"))
           {
             if (b.second.type == "fixed")
-              boundary_data.displacement[id] =
+              wall_boundaries.displacement[id] =
                 std::make_unique<Expression<dim>>(zero_expression(dim),
                                                   dim,
                                                   context.constants,
                                                   bsection,
                                                   "Displacement");
             else if (b.second.type == "displacement")
-              boundary_data.displacement[id] =
+              wall_boundaries.displacement[id] =
                 std::make_unique<Expression<dim>>(b.second.displacement,
                                                   dim,
                                                   context.constants,
                                                   bsection,
                                                   "Displacement");
             else if (b.second.type == "slide")
-              boundary_data.slide.insert(id);
+              wall_boundaries.slide.insert(id);
             else if (b.second.type == "traction")
-              boundary_data.traction[id] =
+              wall_boundaries.traction[id] =
                 std::make_unique<Expression<dim>>(b.second.traction,
                                                   dim,
                                                   context.constants,
@@ -122,23 +122,115 @@ namespace valvefsi
     const auto components =
       dealii::Utilities::split_string_list(prm.get("Components"), ',');
     prm.leave_subsection();
-    const bool with_fluid =
-      std::find(components.begin(), components.end(), "fluid") !=
-      components.end();
-    check_input(!with_fluid,
-                "Scene",
-                "Components",
-                "the conforming fluid-wall coupling is not available in this "
-                "build: run the wall alone.");
-    check_input(params.material_ids.empty(),
+    with_fluid = std::find(components.begin(), components.end(), "fluid") !=
+                 components.end();
+    if (!with_fluid)
+      {
+        check_input(params.material_ids.empty(),
+                    section,
+                    "Material ids",
+                    "without a fluid every cell of the mesh belongs to the "
+                    "wall; leave Material ids empty.");
+        solver = std::make_unique<SolidSolver<dim>>(context,
+                                                    params,
+                                                    *material,
+                                                    wall_boundaries);
+        return;
+      }
+
+    // Conforming FSI: the fluid solves the wall's cells.
+    prm.enter_subsection("Fluid");
+    const unsigned int fluid_degree = prm.get_integer("Degree");
+    prm.leave_subsection();
+    check_input(params.degree == 0 || params.degree == fluid_degree,
                 section,
-                "Material ids",
-                "without a fluid every cell of the mesh belongs to the wall; "
-                "leave Material ids empty.");
-    solver = std::make_unique<SolidSolver<dim>>(context,
-                                                params,
-                                                *material,
-                                                boundary_data);
+                "Degree",
+                "with a fluid the velocity is one field across the interface: "
+                "the wall's degree must be Fluid/Degree = " +
+                  std::to_string(fluid_degree) + " (or 0).");
+    check_input(!params.energy,
+                section,
+                "Energy",
+                "the energy columns are available for the wall alone.");
+    for (const auto &b : params.boundaries)
+      check_input(b.second.type != "displacement" &&
+                    b.second.type != "traction",
+                  section + "/Boundary conditions/" + b.first,
+                  "Type",
+                  "'" + b.second.type +
+                    "' is available for the wall alone; with a fluid use "
+                    "free, fixed or slide.");
+    const std::string ids_text =
+      params.material_ids.empty() ? std::string("1") : params.material_ids;
+    for (const auto &t : dealii::Utilities::split_string_list(ids_text, ','))
+      {
+        int id = -1;
+        try
+          {
+            id = dealii::Utilities::string_to_int(t);
+          }
+        catch (...)
+          {}
+        check_input(id >= 0,
+                    section,
+                    "Material ids",
+                    "'" + t + "' is not a non-negative integer.");
+        wall_ids.insert(static_cast<dealii::types::material_id>(id));
+      }
+    body_force    = std::make_unique<Expression<dim>>(params.body_force,
+                                                   dim,
+                                                   context.constants,
+                                                   section,
+                                                   "Body force");
+    fsi_assembler = std::make_unique<SolidCellAssembler<dim>>(
+      *material,
+      params.density,
+      params.damping,
+      body_force->is_zero() ? nullptr : &body_force->function());
+  }
+
+
+
+  template <int dim>
+  void
+  WallComponent<dim>::connect(const std::vector<Component<dim> *> &components)
+  {
+    for (auto *c : components)
+      if (auto *k = dynamic_cast<const WallKinematics<dim> *>(c))
+        kinematics = k;
+    AssertThrow(!with_fluid || kinematics != nullptr,
+                dealii::ExcInternalError());
+  }
+
+
+
+  template <int dim>
+  bool
+  WallComponent<dim>::is_wall_cell(const dealii::types::material_id id) const
+  {
+    return wall_ids.count(id) > 0;
+  }
+
+  template <int dim>
+  const SolidCellAssembler<dim> &
+  WallComponent<dim>::cell_assembler() const
+  {
+    return *fsi_assembler;
+  }
+
+  template <int dim>
+  const WallBoundaryData<dim> &
+  WallComponent<dim>::boundary_data() const
+  {
+    return wall_boundaries;
+  }
+
+  template <int dim>
+  void
+  WallComponent<dim>::set_time(const double time) const
+  {
+    if (!body_force->is_zero())
+      body_force->function().set_time(time);
   }
 
 
@@ -148,6 +240,22 @@ namespace valvefsi
   WallComponent<dim>::setup()
   {
     dealii::TimerOutput::Scope scope(context.timer, "wall: setup");
+    if (!solver)
+      {
+        // conforming FSI: check that the mesh has wall cells
+        unsigned int n = 0;
+        for (const auto &cell : context.triangulation.active_cell_iterators())
+          if (cell->is_locally_owned() && is_wall_cell(cell->material_id()))
+            ++n;
+        check_input(dealii::Utilities::MPI::sum(n, context.mpi_communicator) >
+                      0,
+                    "Wall",
+                    "Material ids",
+                    "no cell of the mesh has one of these material ids (a "
+                    "generator with a wall, e.g. 'artery', marks its wall "
+                    "cells with 1).");
+        return;
+      }
     solver->setup();
     output = std::make_unique<FieldOutput<dim>>(context.output_directory,
                                                 "wall",
@@ -162,7 +270,8 @@ namespace valvefsi
   WallComponent<dim>::initialize(const double t0)
   {
     dealii::TimerOutput::Scope scope(context.timer, "wall: solve");
-    solver->initialize(t0);
+    if (solver)
+      solver->initialize(t0);
   }
 
 
@@ -172,7 +281,7 @@ namespace valvefsi
   WallComponent<dim>::solve_steady()
   {
     dealii::TimerOutput::Scope scope(context.timer, "wall: solve");
-    return solver->solve_steady();
+    return solver ? solver->solve_steady() : SolveReport();
   }
 
 
@@ -181,7 +290,8 @@ namespace valvefsi
   SolveReport
   WallComponent<dim>::predict(const TimeStepInfo &step)
   {
-    solver->predict(step);
+    if (solver)
+      solver->predict(step);
     return SolveReport();
   }
 
@@ -191,6 +301,8 @@ namespace valvefsi
   SolveReport
   WallComponent<dim>::solve_step(const TimeStepInfo &step)
   {
+    if (!solver) // the fluid solves the conforming wall
+      return SolveReport();
     dealii::TimerOutput::Scope scope(context.timer, "wall: solve");
     return solver->solve_step(step);
   }
@@ -201,7 +313,8 @@ namespace valvefsi
   void
   WallComponent<dim>::accept_step(const TimeStepInfo &)
   {
-    solver->accept_step();
+    if (solver)
+      solver->accept_step();
   }
 
 
@@ -210,7 +323,8 @@ namespace valvefsi
   void
   WallComponent<dim>::reject_step()
   {
-    solver->reject_step();
+    if (solver)
+      solver->reject_step();
   }
 
 
@@ -220,7 +334,7 @@ namespace valvefsi
   WallComponent<dim>::functionals(const TimeStepInfo &step)
   {
     FunctionalValues values;
-    if (exact)
+    if (exact && solver)
       {
         exact->function().set_time(step.t_new);
         const auto &dofs = solver->dof_handler();
@@ -249,7 +363,10 @@ namespace valvefsi
             std::vector<dealii::Point<dim>> where;
             for (const auto &p : points)
               where.push_back(p.point);
-            point_cache.reinit(where, context.triangulation, solver->mapping());
+            point_cache.reinit(where,
+                               context.triangulation,
+                               solver ? solver->mapping() :
+                                        kinematics->wall_reference_mapping());
             check_input(point_cache.all_points_found(),
                         "Wall",
                         "Displacement points",
@@ -257,16 +374,25 @@ namespace valvefsi
                         "configuration.");
             points_ready = true;
           }
-        const auto u = dealii::VectorTools::point_values<dim>(
-          point_cache, solver->dof_handler(), solver->displacement());
         const char *names[3] = {"ux", "uy", "uz"};
-        for (unsigned int k = 0; k < points.size(); ++k)
-          for (unsigned int d = 0; d < dim; ++d)
-            values.emplace_back(std::string(names[d]) + "(" + points[k].name +
-                                  ")",
-                                u[k][d]);
+        const auto  add      = [&](const auto &u) {
+          for (unsigned int k = 0; k < points.size(); ++k)
+            for (unsigned int d = 0; d < dim; ++d)
+              values.emplace_back(std::string(names[d]) + "(" +
+                                    points[k].name + ")",
+                                  u[k][d]);
+        };
+        if (solver)
+          add(dealii::VectorTools::point_values<dim>(point_cache,
+                                                     solver->dof_handler(),
+                                                     solver->displacement()));
+        else
+          add(dealii::VectorTools::point_values<dim + 1>(
+            point_cache,
+            kinematics->wall_dof_handler(),
+            kinematics->wall_displacement()));
       }
-    if (params.energy)
+    if (params.energy && solver)
       {
         const auto e = solver->energies();
         values.emplace_back("strain_energy", e.first);
@@ -284,6 +410,8 @@ namespace valvefsi
                                    const double       time,
                                    const std::string &suffix)
   {
+    if (!solver) // conforming: the mesh output shows the wall's displacement
+      return;
     dealii::TimerOutput::Scope scope(context.timer, "wall: output");
     output->write(solver->mapping(),
                   solver->dof_handler(),
@@ -300,7 +428,8 @@ namespace valvefsi
   std::map<std::string, unsigned long long>
   WallComponent<dim>::n_dofs() const
   {
-    return {{"wall", solver->n_dofs()}};
+    // (conforming: the wall's unknowns are part of the fluid's)
+    return {{"wall", solver ? solver->n_dofs() : 0ULL}};
   }
 
 
@@ -309,6 +438,8 @@ namespace valvefsi
   std::map<std::string, double>
   WallComponent<dim>::phase_times() const
   {
+    if (!solver)
+      return {};
     return {{"wall assembly", solver->assembly_time},
             {"wall linear solve", solver->solve_time}};
   }

@@ -224,6 +224,8 @@ def main():
     p.add_argument("--expect-exit-code", type=int, default=None)
     p.add_argument("--expect-file", action="append", default=[],
                    help="a file that must exist in the output directory")
+    p.add_argument("--expect-no-dofs", action="append", default=[],
+                   help="a component that must have no DoFs in run.json")
     p.add_argument("--expect-message", action="append", default=[],
                    help="a text the run.json message must contain")
     a = p.parse_args()
@@ -246,6 +248,11 @@ def main():
         ok = ok and present
         print("%s message contains '%s' (message: %s)"
               % ("PASS" if present else "FAIL", m, run.get("message", "")))
+    for name in a.expect_no_dofs:
+        n = run.get("dofs", {}).get(name, 0)
+        ok = ok and n == 0
+        print("%s no DoFs for '%s' (run.json dofs: %s)"
+              % ("PASS" if n == 0 else "FAIL", name, run.get("dofs", {})))
     for f in a.expect_file:
         present = os.path.exists(os.path.join(a.output_dir, f))
         ok = ok and present

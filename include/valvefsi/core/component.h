@@ -87,6 +87,29 @@ namespace valvefsi
       return 1;
     }
 
+    /**
+     * The order of the calls of solve_step() within a coupling iteration
+     * (default: order()). A mesh motion that follows a conforming wall
+     * moves the mesh after the fluid-wall solve.
+     */
+    virtual unsigned int
+    solve_order() const
+    {
+      return order();
+    }
+
+    /**
+     * Block-iterative coupling: the norm of this component's residual for
+     * the current iterates of all components (after the last block moved
+     * the mesh); negative: the component has no coupled residual.
+     */
+    virtual double
+    coupling_residual(const TimeStepInfo &step)
+    {
+      (void)step;
+      return -1;
+    }
+
     /// Read this component's parameters (declared by its registry entry).
     virtual void
     parse_parameters(dealii::ParameterHandler &prm) = 0;

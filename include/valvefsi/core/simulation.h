@@ -44,6 +44,8 @@ namespace valvefsi
     std::string              output_format    = "vtu";
     unsigned int             output_interval  = 1;
     unsigned int             mapping_degree   = 0;
+    unsigned int             coupling_iterations = 1;
+    double                   coupling_tolerance  = 0;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm,
@@ -119,6 +121,11 @@ namespace valvefsi
     void
     record(const TimeStepInfo &step);
 
+    /// coupling passes and relative coupled residual of the last step
+    /// (columns of functionals.csv when Scene/Coupling/Iterations > 1)
+    unsigned int last_passes           = 0;
+    double       last_coupled_residual = 0;
+
     const CommandLine &cl;
     const InputFile   &input;
     MPI_Comm           comm;
@@ -141,6 +148,9 @@ namespace valvefsi
     unsigned int  steps_done           = 0;
     double        current_time         = 0;
     unsigned long nonlinear_iterations = 0;
+    unsigned long long            coupling_passes = 0;
+    /// components in the order of their solve_step() calls
+    std::vector<Component<dim> *> solve_sequence;
     unsigned long linear_iterations    = 0;
   };
 

@@ -12,6 +12,7 @@
 #include <valvefsi/core/expression.h>
 #include <valvefsi/fluid/boundary_condition.h>
 #include <valvefsi/fluid/fluid_parameters.h>
+#include <valvefsi/wall/conforming_wall.h>
 
 #include <map>
 #include <memory>
@@ -62,6 +63,10 @@ namespace valvefsi
       const dealii::TrilinosWrappers::MPI::Vector *rate = nullptr;
       /// mesh velocity in the velocity components; nullptr for a fixed mesh
       const dealii::TrilinosWrappers::MPI::Vector *mesh_velocity = nullptr;
+      /// conforming wall: its displacement at t_{n+alpha_f} in the
+      /// velocity components (nullptr: no wall)
+      const dealii::TrilinosWrappers::MPI::Vector *wall_displacement =
+        nullptr;
     };
 
     struct Options
@@ -77,6 +82,9 @@ namespace valvefsi
       const std::vector<bool> *cell_filter = nullptr;
       /// the configuration to assemble on (nullptr: the constructor's)
       const dealii::Mapping<dim> *mapping = nullptr;
+      /// derivatives of the wall's displacement, velocity and acceleration
+      /// with respect to the unknown u_{n+1}
+      typename SolidCellAssembler<dim>::Factors wall_factors;
     };
 
     /// Flow rate Q = int (u - uhat).n ds through the boundaries of one
@@ -124,6 +132,17 @@ namespace valvefsi
     const dealii::Quadrature<dim> &
     quadrature() const;
 
+    /**
+     * Conforming FSI: the cells of @p wall are assembled as the wall's
+     * total-Lagrangian elastodynamics in terms of the same velocity field,
+     * on the undeformed configuration @p reference (their pressure rows
+     * stay empty: the caller constrains the pressure unknowns that no fluid
+     * cell touches); fluid cells as before.
+     */
+    void
+    set_wall(const ConformingWall<dim> *wall,
+             const dealii::Mapping<dim> *reference);
+
   private:
     /// Local indices (in the ghosted vectors) of the DoFs of every locally
     /// owned cell, rebuilt when the mesh or the DoFs change.
@@ -148,6 +167,8 @@ namespace valvefsi
     dealii::QGauss<dim - 1>          face_quadrature;
     std::unique_ptr<Expression<dim>> body_force;
     std::unique_ptr<Expression<dim>> scaling;
+    const ConformingWall<dim>       *wall              = nullptr;
+    const dealii::Mapping<dim>      *reference_mapping = nullptr;
   };
 } // namespace valvefsi
 

@@ -24,7 +24,7 @@ namespace valvefsi
    * and the field output.
    */
   template <int dim>
-  class FluidComponent : public Component<dim>
+  class FluidComponent : public Component<dim>, public WallKinematics<dim>
   {
   public:
     explicit FluidComponent(const SceneContext<dim> &context);
@@ -73,6 +73,19 @@ namespace valvefsi
     std::map<std::string, double>
     phase_times() const override;
 
+    double
+    coupling_residual(const TimeStepInfo &step) override;
+
+    // WallKinematics (conforming FSI)
+    const dealii::DoFHandler<dim> &
+    wall_dof_handler() const override;
+
+    const dealii::TrilinosWrappers::MPI::Vector &
+    wall_displacement() const override;
+
+    const dealii::Mapping<dim> &
+    wall_reference_mapping() const override;
+
   private:
     const SceneContext<dim>  &context;
     FluidParameters           params;
@@ -84,6 +97,7 @@ namespace valvefsi
 
     std::unique_ptr<dealii::MappingQCache<dim>> mapping; ///< fixed mesh
     const MeshKinematics<dim>                  *kinematics = nullptr;
+    const ConformingWall<dim>                  *wall       = nullptr;
     FluidGeometry<dim>                          geometry;
     std::vector<std::string>                    condition_names;
     std::unique_ptr<FluidSolver<dim>>           solver;

@@ -18,6 +18,7 @@
 #include <valvefsi/fluid/fluid_linear_solver.h>
 #include <valvefsi/fluid/fluid_parameters.h>
 #include <valvefsi/mesh_motion/mesh_kinematics.h>
+#include <valvefsi/wall/conforming_wall.h>
 
 #include <map>
 #include <memory>
@@ -65,6 +66,19 @@ namespace valvefsi
                 const FluidGeometry<dim>                      &geometry,
                 const std::map<dealii::types::boundary_id,
                                FluidBoundaryCondition<dim> *> &bcs);
+
+    /**
+     * Conforming FSI (before setup()): the cells of @p wall are solved with
+     * the fluid as one velocity field; the wall displacement is integrated
+     * from it by the Newmark relation of generalized-alpha,
+     *   d_{n+1} = d_n + dt u_n + dt^2 ((1/2 - beta) a_n + beta a_{n+1}),
+     * beta = (1 + alpha_m - alpha_f)^2 / 4, a the velocity rate. Pressure
+     * unknowns that no fluid cell touches are constrained to zero; the
+     * fluid's boundary conditions apply to the boundaries that have fluid
+     * faces, the wall's to the others.
+     */
+    void
+    set_wall(const ConformingWall<dim> *wall);
 
     void
     setup();
@@ -141,6 +155,19 @@ namespace valvefsi
     const dealii::TrilinosWrappers::MPI::Vector *
     mesh_velocity() const;
 
+    /// d_{n+1} of a conforming wall in the velocity components (ghosted;
+    /// zero without a wall).
+    const dealii::TrilinosWrappers::MPI::Vector &
+    wall_displacement() const;
+
+    /**
+     * The l2 norm of the residual of the current iterate of step @p step on
+     * the current configuration (after the mesh moved): the measure of the
+     * block-iterative coupling.
+     */
+    double
+    coupling_residual(const TimeStepInfo &step);
+
     /// Wall times of the phases (assembly, preconditioner setup, solve).
     double assembly_time = 0;
     const FluidLinearSolver &
@@ -152,6 +179,15 @@ namespace valvefsi
 
     void
     add_slip_constraints(dealii::AffineConstraints<double> &constraints) const;
+
+    /// Wall boundary conditions and the pressure unknowns of the wall.
+    void
+    add_wall_constraints(dealii::AffineConstraints<double> &constraints) const;
+
+    /// The mesh moved since the last call (block iteration): new mesh
+    /// velocity and strongly imposed values.
+    void
+    follow_mesh(const TimeStepInfo &step);
 
     void
     set_pin(const TimeStepInfo *step);
@@ -242,6 +278,12 @@ namespace valvefsi
              typename FluidAssembler<dim>::FlowRate>
                                                 flow;
     std::vector<FluidLinearSolver::LowRankTerm> low_rank;
+
+    // conforming wall
+    const ConformingWall<dim>                   *wall = nullptr;
+    std::vector<dealii::types::global_dof_index> wall_pressure_dofs;
+    dealii::TrilinosWrappers::MPI::Vector        wall_d_old, wall_d_new;
+    dealii::TrilinosWrappers::MPI::Vector        wall_d_step, wall_d_current;
   };
 } // namespace valvefsi
 

@@ -18,6 +18,14 @@ namespace valvefsi
    * wall carries a cylindrical manifold and the ring cells a transfinite
    * interpolation manifold, so refinement and high-order mappings follow
    * the circle.
+   *
+   * Generator 'artery': the same lumen inside a wall of Wall thickness with
+   * Wall cells layers (material id 1; the lumen has 0), conforming with the
+   * lumen. Boundary ids: 0 inflow and 1 outflow (lumen ends), 2 outer (the
+   * wall's outer surface), 3 ring (the wall's ends), 4 lumen (the lumen's
+   * surface, a boundary only when the wall is left out). The wall is built
+   * only when the scene has a wall component (with_wall): without it the
+   * same scene runs the fluid alone in the rigid lumen.
    */
   struct PipeParameters
   {
@@ -28,6 +36,10 @@ namespace valvefsi
     unsigned int axial_cells  = 10;
     double       wall_grading = 0.5;
     double       core_size    = 0.4;
+    double       wall_thickness = 0.15; ///< artery
+    unsigned int wall_cells     = 2;    ///< artery: layers through the wall
+    bool         artery         = false;
+    bool         with_wall      = false; ///< artery with a wall component
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);
@@ -36,7 +48,7 @@ namespace valvefsi
     parse_parameters(dealii::ParameterHandler &prm);
   };
 
-  /// Build the pipe of @p params into @p tria (3D only).
+  /// Build the pipe (or artery) of @p params into @p tria (3D only).
   template <int dim>
   void
   make_pipe(dealii::parallel::distributed::Triangulation<dim> &tria,

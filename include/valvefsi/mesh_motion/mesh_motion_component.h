@@ -11,6 +11,7 @@
 #include <valvefsi/mesh_motion/elastic_mesh_solver.h>
 #include <valvefsi/mesh_motion/mesh_kinematics.h>
 #include <valvefsi/postprocess/field_output.h>
+#include <valvefsi/wall/conforming_wall.h>
 
 #include <map>
 #include <memory>
@@ -73,6 +74,12 @@ namespace valvefsi
 
     unsigned int
     order() const override;
+
+    unsigned int
+    solve_order() const override;
+
+    void
+    connect(const std::vector<Component<dim> *> &components) override;
 
     void
     parse_parameters(dealii::ParameterHandler &prm) override;
@@ -150,6 +157,20 @@ namespace valvefsi
     initialize_mapping(dealii::MappingQCache<dim>                  &cache,
                        const dealii::TrilinosWrappers::MPI::Vector &d) const;
 
+    /// hanging nodes, wall cells and the homogeneous boundary data
+    void
+    make_homogeneous_constraints();
+
+    /// Constrain the DoFs of the wall's cells to the wall's displacement
+    /// (@p with_values) or to zero.
+    void
+    add_wall_constraints(dealii::AffineConstraints<double> &c,
+                         const bool                         with_values) const;
+
+    /// v_{n+1} from d_{n+1}, the geometry, and the inversion check.
+    SolveReport
+    finish_step(const TimeStepInfo &step, SolveReport report);
+
     /// Minimum J/J_ref over the mesh at the current level, and where.
     std::pair<double, dealii::Point<dim>>
     minimum_jacobian_ratio() const;
@@ -171,6 +192,13 @@ namespace valvefsi
                                             boundary_data;
     std::set<dealii::types::boundary_id>    slide_ids;
     std::unique_ptr<ElasticMeshSolver<dim>> elastic;
+
+    // a conforming wall drives the mesh: (mesh DoF, fluid DoF) of its cells
+    const WallKinematics<dim> *wall_kinematics = nullptr;
+    const ConformingWall<dim> *wall            = nullptr;
+    std::vector<std::pair<dealii::types::global_dof_index,
+                          dealii::types::global_dof_index>>
+      wall_dofs;
 
     // owned
     dealii::TrilinosWrappers::MPI::Vector d_old, d_new, v_old, v_new, work;

@@ -4,6 +4,7 @@
 #include <deal.II/base/mpi_remote_point_evaluation.h>
 
 #include <valvefsi/core/component.h>
+#include <valvefsi/wall/conforming_wall.h>
 #include <valvefsi/postprocess/field_output.h>
 #include <valvefsi/wall/solid_material.h>
 #include <valvefsi/wall/solid_solver.h>
@@ -18,14 +19,17 @@ namespace valvefsi
   /**
    * The component "wall": a hyperelastic solid (the artery wall, or the
    * body of a solid benchmark). Without a fluid in the scene it is solved
-   * alone by SolidSolver on all cells of the mesh.
+   * alone by SolidSolver on all cells of the mesh. With a fluid, its cells
+   * (Material ids) are part of the fluid's mesh and velocity field, and the
+   * fluid solves both together (ConformingWall); the mesh motion then
+   * follows the wall.
    *
    * Functionals: ux(<name>), uy(<name>)[, uz(<name>)] at the Displacement
    * points (reference coordinates) and, with Energy, strain_energy,
    * kinetic_energy and energy.
    */
   template <int dim>
-  class WallComponent : public Component<dim>
+  class WallComponent : public Component<dim>, public ConformingWall<dim>
   {
   public:
     explicit WallComponent(const SceneContext<dim> &context);
@@ -74,6 +78,22 @@ namespace valvefsi
     std::map<std::string, double>
     phase_times() const override;
 
+    void
+    connect(const std::vector<Component<dim> *> &components) override;
+
+    // ConformingWall
+    bool
+    is_wall_cell(const dealii::types::material_id id) const override;
+
+    const SolidCellAssembler<dim> &
+    cell_assembler() const override;
+
+    const WallBoundaryData<dim> &
+    boundary_data() const override;
+
+    void
+    set_time(const double time) const override;
+
   private:
     struct NamedPoint
     {
@@ -84,8 +104,14 @@ namespace valvefsi
     const SceneContext<dim>                            &context;
     WallParameters                                      params;
     std::unique_ptr<SolidMaterial<dim>>                 material;
-    WallBoundaryData<dim>                               boundary_data;
+    WallBoundaryData<dim>                               wall_boundaries;
     std::unique_ptr<SolidSolver<dim>>                   solver;
+    // conforming FSI
+    bool                                                with_fluid = false;
+    std::set<dealii::types::material_id>                wall_ids;
+    std::unique_ptr<Expression<dim>>                    body_force;
+    std::unique_ptr<SolidCellAssembler<dim>>            fsi_assembler;
+    const WallKinematics<dim>                          *kinematics = nullptr;
     std::unique_ptr<FieldOutput<dim>>                   output;
     std::vector<NamedPoint>                             points;
     std::unique_ptr<Expression<dim>>                    exact;
