@@ -125,7 +125,8 @@ valvefsi_test(NAME dfg/2d-3 LABEL long NP 2 COMMAND
 # --- Bad input --------------------------------------------------------------
 valvefsi_test(NAME input/bad-input LABEL quick NP 2 COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/bad_input.py --exe ${EXE}
-  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/dfg-2d-1.prm)
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/dfg-2d-1.prm
+  --wall-prm ${PRM}/turek-hron-csm1.prm --fsi-prm ${TPRM}/lame-tube.prm)
 # Every shipped scene parses and validates.
 file(GLOB SHIPPED_PRM ${PRM}/*.prm)
 foreach(prm ${SHIPPED_PRM})

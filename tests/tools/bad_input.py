@@ -17,6 +17,8 @@ def main():
     p.add_argument("--exe", required=True)
     p.add_argument("--mpiexec", default="mpirun")
     p.add_argument("--prm", required=True)
+    p.add_argument("--wall-prm", help="a wall-only scene (CSM1)")
+    p.add_argument("--fsi-prm", help="a conforming fluid-wall scene")
     a = p.parse_args()
     base = open(a.prm).read()
     tmp = tempfile.mkdtemp()
@@ -94,6 +96,41 @@ def main():
                   "subsection Time\n  set Mode = steady\n")],
          ["unclosed.prm", "not closed"]),
     ]
+    if a.wall_prm:
+        cases += [
+            ("wall: Material ids without a fluid",
+             ["--set", "Wall/Material ids=1", a.wall_prm],
+             ["Wall", "Material ids"]),
+            ("wall: zero shear modulus",
+             ["--set", "Wall/Elastic constants=mu and kappa",
+              "--set", "Wall/Shear modulus=0", a.wall_prm],
+             ["Wall", "Shear modulus"]),
+            ("wall: displacement point without coordinates",
+             ["--set", "Wall/Displacement points=A: 0.6", a.wall_prm],
+             ["Wall", "Displacement points", "coordinates"]),
+            ("wall: displacement point outside the body",
+             ["--set", "Wall/Displacement points=A: 5, 5", a.wall_prm],
+             ["Wall", "Displacement points", "outside"]),
+            ("wall: bad body force",
+             ["--set", "Wall/Body force=0; -g", a.wall_prm],
+             ["Wall", "Body force"]),
+        ]
+    if a.fsi_prm:
+        cases += [
+            ("fsi: traction condition on a conforming wall",
+             ["--set", "Wall/Boundary conditions/ring/Type=traction",
+              a.fsi_prm],
+             ["Wall/Boundary conditions/ring", "Type", "traction"]),
+            ("fsi: steady fluid-wall scene",
+             ["--set", "Time/Mode=steady", a.fsi_prm],
+             ["Time", "Mode", "transient"]),
+            ("fsi: wall degree differs from the fluid's",
+             ["--set", "Wall/Degree=1", a.fsi_prm],
+             ["Wall", "Degree"]),
+            ("fsi: no cell with the wall's material ids",
+             ["--set", "Wall/Material ids=7", a.fsi_prm],
+             ["Wall", "Material ids"]),
+        ]
     ok = True
     for np_ in (1, 2):
         for name, args, words in cases:
