@@ -107,3 +107,29 @@ valvefsi_test(NAME fsi/rigid-wall-switch LABEL quick COMMAND
   --set "Scene/Components=fluid" --set "Time/End time=0.001"
   --expect-no-dofs wall --expect-no-dofs "mesh motion"
   --check "Q(inflow):0:1e30:abs")
+
+# --- Turek & Hron (2006) FSI benchmarks (../shared/REFERENCES.md) ----------
+# FSI1, steady (reached in time): u_x(A) = 0.0227e-3, u_y(A) = 0.8209e-3,
+# drag 14.295, lift 0.7638 on cylinder + flag. Quick: refinement 1 (measured
+# 5.7 %, 1.7 %, 2.1 %, 2.6 %; tolerances for that mesh); long: refinement 3
+# within the issue's 2 % (refinement 2 measured 2.3 %, 0.49 %, 0.34 %,
+# 0.38 %).
+valvefsi_test(NAME fsi/turek-hron-fsi1 LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${PRM}/turek-hron-fsi1.prm --output-dir ${OUT}/fsi1
+  --set Output/Format=none
+  --check "ux(A):0.0227e-3:0.07" --check "uy(A):0.8209e-3:0.025"
+  --check "drag(cylinder+interface):14.295:0.025"
+  --check "lift(cylinder+interface):0.7638:0.035")
+valvefsi_test(NAME fsi/turek-hron-fsi1-fine LABEL long COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${PRM}/turek-hron-fsi1.prm --output-dir ${OUT}/fsi1-fine
+  --set Output/Format=none --set "Geometry/Global refinement=3"
+  --check "ux(A):0.0227e-3:0.02" --check "uy(A):0.8209e-3:0.02"
+  --check "drag(cylinder+interface):14.295:0.02"
+  --check "lift(cylinder+interface):0.7638:0.02")
+valvefsi_test(NAME fsi/turek-hron-fsi1-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/turek-hron-fsi1.prm
+  --set Output/Format=none --set "Time/End time=1"
+  --output-dir ${OUT}/fsi1-np2 --b-np 2 --all 1e-6 --floor 1e-6)

@@ -28,6 +28,8 @@ namespace valvefsi
       return "inflow:0, outflow:1, wall:2";
     if (dealii::Utilities::trim(generator) == "artery")
       return "inflow:0, outflow:1, outer:2, ring:3, lumen:4";
+    if (dealii::Utilities::trim(generator) == "turek-hron")
+      return "inflow:0, outflow:1, walls:2, cylinder:3, flag:4";
     return "";
   }
 

@@ -5,6 +5,7 @@
 
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/geometry/mesh_factory.h>
+#include <valvefsi/geometry/turek_hron_generator.h>
 
 #include <algorithm>
 
@@ -40,7 +41,10 @@ namespace valvefsi
         "names is empty; Generator arguments are ignored) and 'artery' (the "
         "pipe's lumen inside a conforming wall of material id 1 when the "
         "scene has a wall component; ids 0 inflow, 1 outflow, 2 outer, 3 "
-        "ring, 4 lumen).");
+        "ring, 4 lumen) and 'turek-hron' (2D: the Turek-Hron FSI channel "
+        "with cylinder and elastic flag, the flag of material id 1 with a "
+        "wall component and a hole otherwise; ids 0 inflow, 1 outflow, 2 "
+        "walls, 3 cylinder, 4 flag).");
       prm.declare_entry(
         "Generator arguments",
         "0: 1: true",
@@ -194,6 +198,8 @@ namespace valvefsi
     if (params.source == "generator" &&
         (params.generator == "pipe" || params.generator == "artery"))
       make_pipe(tria, params.pipe);
+    else if (params.source == "generator" && params.generator == "turek-hron")
+      make_turek_hron(tria, params.pipe.with_wall);
     else if (params.source == "generator")
       {
         try
@@ -224,7 +230,8 @@ namespace valvefsi
     // with a wall 'lumen' is interior, without one 'outer' and 'ring' do
     // not exist)
     const bool optional_surfaces =
-      params.source == "generator" && params.generator == "artery";
+      params.source == "generator" &&
+      (params.generator == "artery" || params.generator == "turek-hron");
     for (const auto id : named_ids)
       check_input(optional_surfaces ||
                     std::find(mesh_ids.begin(), mesh_ids.end(), id) !=

@@ -35,7 +35,9 @@ namespace valvefsi
       Anything(),
       "Groups of boundaries on which the fluid force is computed, groups "
       "separated by ';', names in a group by ',' (e.g. 'cylinder; cylinder, "
-      "flag'). The force is the consistent reaction (residual) force, exact "
+      "flag'); the name 'interface' stands for the fluid-wall interface of "
+      "a conforming wall (e.g. 'cylinder, interface': the Turek-Hron "
+      "cylinder with its elastic flag). The force is the consistent reaction (residual) force, exact "
       "for strong and weak Dirichlet conditions alike. Columns F_x(<group>), "
       "F_y(<group>)[, F_z(<group>)], drag(<group>), lift(<group>) and, with a "
       "Reference velocity, c_D(<group>) and c_L(<group>); <group> is the "
@@ -163,8 +165,13 @@ namespace valvefsi
         for (const auto &name :
              dealii::Utilities::split_string_list(group, ','))
           {
-            const auto &ids = names.ids(name, section, "Force boundaries");
-            g.ids.insert(ids.begin(), ids.end());
+            if (name == "interface")
+              g.interface = true;
+            else
+              {
+                const auto &ids = names.ids(name, section, "Force boundaries");
+                g.ids.insert(ids.begin(), ids.end());
+              }
             g.name += (g.name.empty() ? "" : "+") + name;
           }
         forces.push_back(g);
@@ -312,10 +319,37 @@ namespace valvefsi
     std::vector<dealii::types::global_dof_index> cell_dofs(
       fe.n_dofs_per_cell());
 
+    const ConformingWall<dim> *wall = solver.conforming_wall();
+    const auto                 is_wall =
+      [&](const typename dealii::DoFHandler<dim>::active_cell_iterator &c) {
+        return wall != nullptr && wall->is_wall_cell(c->material_id());
+      };
     for (auto &g : forces)
       {
+        check_input(!g.interface || wall != nullptr,
+                    section,
+                    "Force boundaries",
+                    "'interface' (the fluid-wall interface) needs a wall "
+                    "component in the scene.");
         // Velocity DoFs on the group, from owned and ghost cells.
         std::map<dealii::types::global_dof_index, unsigned int> boundary_dofs;
+        if (g.interface)
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            if (!cell->is_artificial() && !is_wall(cell))
+              for (const auto f : cell->face_indices())
+                if (!cell->face(f)->at_boundary() &&
+                    !cell->neighbor(f)->is_artificial() &&
+                    is_wall(cell->neighbor(f)))
+                  {
+                    cell->face(f)->get_dof_indices(face_dofs);
+                    for (unsigned int k = 0; k < face_dofs.size(); ++k)
+                      {
+                        const unsigned int c =
+                          fe.face_system_to_component_index(k).first;
+                        if (c < dim)
+                          boundary_dofs[face_dofs[k]] = c;
+                      }
+                  }
         for (const auto &cell : dof_handler.active_cell_iterators())
           if (!cell->is_artificial())
             for (const auto f : cell->face_indices())
@@ -349,8 +383,9 @@ namespace valvefsi
                 return true;
           return false;
         };
+        // (the force of the fluid: the residual of fluid cells only)
         for (const auto &cell : dof_handler.active_cell_iterators())
-          if (cell->is_locally_owned())
+          if (cell->is_locally_owned() && !is_wall(cell))
             {
               cell->get_dof_indices(cell_dofs);
               for (const auto d : cell_dofs)

@@ -155,6 +155,13 @@ namespace valvefsi
     const dealii::TrilinosWrappers::MPI::Vector *
     mesh_velocity() const;
 
+    /// The conforming wall (nullptr: none).
+    const ConformingWall<dim> *
+    conforming_wall() const
+    {
+      return wall;
+    }
+
     /// d_{n+1} of a conforming wall in the velocity components (ghosted;
     /// zero without a wall).
     const dealii::TrilinosWrappers::MPI::Vector &
