@@ -2,6 +2,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <valvefsi/core/input_error.h>
+#include <valvefsi/mesh_motion/mesh_kinematics.h>
 #include <valvefsi/wall/wall_component.h>
 
 namespace valvefsi
@@ -195,11 +196,21 @@ namespace valvefsi
   void
   WallComponent<dim>::connect(const std::vector<Component<dim> *> &components)
   {
+    bool mesh_moves = false;
     for (auto *c : components)
-      if (auto *k = dynamic_cast<const WallKinematics<dim> *>(c))
-        kinematics = k;
+      {
+        if (auto *k = dynamic_cast<const WallKinematics<dim> *>(c))
+          kinematics = k;
+        if (dynamic_cast<const MeshKinematics<dim> *>(c) != nullptr)
+          mesh_moves = true;
+      }
     AssertThrow(!with_fluid || kinematics != nullptr,
                 dealii::ExcInternalError());
+    check_input(!with_fluid || mesh_moves,
+                "Scene",
+                "Components",
+                "a wall that shares its mesh with the fluid needs 'mesh "
+                "motion' as well (the fluid's mesh follows the wall).");
   }
 
 
