@@ -112,8 +112,8 @@ valvefsi_test(NAME fsi/rigid-wall-switch LABEL quick COMMAND
 # FSI1, steady (reached in time): u_x(A) = 0.0227e-3, u_y(A) = 0.8209e-3,
 # drag 14.295, lift 0.7638 on cylinder + flag. Quick: refinement 1 (measured
 # 5.7 %, 1.7 %, 2.1 %, 2.6 %; tolerances for that mesh); long: refinement 3
-# within the issue's 2 % (refinement 2 measured 2.3 %, 0.49 %, 0.34 %,
-# 0.38 %).
+# within the issue's 2 % (measured 0.86 %, 0.22 %, 0.14 %, 0.20 %;
+# refinement 2: 2.3 %, 0.49 %, 0.34 %, 0.38 %).
 valvefsi_test(NAME fsi/turek-hron-fsi1 LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
   --prm ${PRM}/turek-hron-fsi1.prm --output-dir ${OUT}/fsi1

@@ -5,7 +5,7 @@ time step split into the fluid-wall assembly, its linear solves and the mesh
 motion.
 
 - FSI1 (steady, Re = 20; prm/turek-hron-fsi1.prm): global refinement 0, 1,
-  2 of the 60-cell coarse mesh, Q2, dt = 0.05 to t = 12 (the steady state);
+  2 of the 67-cell coarse mesh, Q2, dt = 0.05 to t = 12 (the steady state);
   errors of u_x(A), u_y(A), drag and lift against the reference. A baseline
   (textbook Newton: new Jacobian every iteration, constant-velocity
   predictor) runs on the middle mesh in the same invocation.

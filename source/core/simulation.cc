@@ -601,6 +601,7 @@ namespace valvefsi
                     code = exit_diverged;
                     pout << "valvefsi: " << message
                          << "; writing the last good state (t = "
+                         << std::defaultfloat << std::setprecision(6)
                          << current_time << ")" << std::endl;
                     for (auto &c : components)
                       c->reject_step();

@@ -192,6 +192,15 @@ namespace valvefsi
 
 
   template <int dim>
+  void
+  FluidComponent<dim>::reject_step()
+  {
+    solver->reject_step();
+  }
+
+
+
+  template <int dim>
   FunctionalValues
   FluidComponent<dim>::functionals(const TimeStepInfo &step)
   {

@@ -72,24 +72,56 @@ namespace valvefsi
                     "a scene with a fluid and a wall is solved in time (the "
                     "wall's displacement is integrated from the velocity); "
                     "use Mode = transient and run to a steady state.");
-        // Pressure unknowns touched by no fluid cell (every cell touching a
-        // locally active DoF is owned or ghost).
-        std::set<dealii::types::global_dof_index> fluid_pressure, candidates;
+        // Unknowns touched by some fluid cell / some wall cell, summed over
+        // the owners of those cells (consistent on every rank).
+        dealii::TrilinosWrappers::MPI::Vector touched_fluid;
+        touched_fluid.reinit(owned, relevant, comm, true);
+        dealii::TrilinosWrappers::MPI::Vector touched_wall;
+        touched_wall.reinit(owned, relevant, comm, true);
         std::vector<dealii::types::global_dof_index> local(
           fe.n_dofs_per_cell());
         for (const auto &cell : dofs.active_cell_iterators())
-          if (!cell->is_artificial())
+          if (cell->is_locally_owned())
             {
               cell->get_dof_indices(local);
-              const bool is_wall = wall->is_wall_cell(cell->material_id());
-              for (unsigned int i = 0; i < local.size(); ++i)
-                if (fe.system_to_component_index(i).first == dim)
-                  (is_wall ? candidates : fluid_pressure).insert(local[i]);
+              auto &v = wall->is_wall_cell(cell->material_id()) ?
+                          touched_wall :
+                          touched_fluid;
+              for (const auto i : local)
+                v[i] += 1.0;
             }
+        touched_fluid.compress(dealii::VectorOperation::add);
+        touched_wall.compress(dealii::VectorOperation::add);
+        dealii::TrilinosWrappers::MPI::Vector fluid_marks(owned,
+                                                          relevant,
+                                                          comm);
+        fluid_marks = touched_fluid;
         wall_pressure_dofs.clear();
-        for (const auto i : candidates)
-          if (fluid_pressure.count(i) == 0)
-            wall_pressure_dofs.push_back(i);
+        for (const auto i : relevant)
+          if (fluid_marks[i] == 0.0)
+            wall_pressure_dofs.push_back(i); // (the pressure ones below)
+        {
+          // keep the pressure unknowns among them
+          std::vector<bool> is_pressure(relevant.n_elements(), false);
+          for (const auto &cell : dofs.active_cell_iterators())
+            if (!cell->is_artificial())
+              {
+                cell->get_dof_indices(local);
+                for (unsigned int i = 0; i < local.size(); ++i)
+                  if (fe.system_to_component_index(i).first == dim)
+                    is_pressure[relevant.index_within_set(local[i])] = true;
+              }
+          std::vector<dealii::types::global_dof_index> kept;
+          for (const auto i : wall_pressure_dofs)
+            if (is_pressure[relevant.index_within_set(i)])
+              kept.push_back(i);
+          wall_pressure_dofs.swap(kept);
+        }
+        // owned velocity unknowns of no wall cell: zero wall displacement
+        non_wall_local.clear();
+        for (const auto i : owned)
+          if (touched_wall[i] == 0.0)
+            non_wall_local.push_back(owned.index_within_set(i));
         // Boundaries without fluid faces belong to the wall.
         std::vector<double> has_fluid_face;
         std::vector<dealii::types::boundary_id> ids;
@@ -110,6 +142,19 @@ namespace valvefsi
             {
               bcs.erase(ids[k]);
               const_bcs.erase(ids[k]);
+            }
+          else
+            {
+              const auto &data = wall->boundary_data();
+              check_input(data.displacement.count(ids[k]) == 0 &&
+                            data.slide.count(ids[k]) == 0,
+                          "Wall/Boundary conditions/" +
+                            context.boundary_names.name_of(ids[k]),
+                          "Type",
+                          "this boundary has faces of fluid cells, which "
+                          "follow the fluid's condition; a wall condition "
+                          "applies only to boundaries of wall cells alone "
+                          "(leave it 'free').");
             }
       }
 
@@ -346,6 +391,10 @@ namespace valvefsi
     for (const auto &b : bcs)
       if (b.second->no_normal_flux())
         slip.insert(b.first);
+    // the wall's 'slide' in the same call (one normal per node)
+    if (wall != nullptr)
+      slip.insert(wall->boundary_data().slide.begin(),
+                  wall->boundary_data().slide.end());
     if (!slip.empty())
       dealii::VectorTools::compute_no_normal_flux_constraints(
         dofs, 0, slip, constraints, *geometry.reference);
@@ -393,9 +442,7 @@ namespace valvefsi
         dealii::Functions::ZeroFunction<dim>(dim + 1),
         constraints,
         fe.component_mask(velocities));
-    if (!data.slide.empty())
-      dealii::VectorTools::compute_no_normal_flux_constraints(
-        dofs, 0, data.slide, constraints, *geometry.reference);
+    // ('slide' is part of add_slip_constraints)
     for (const auto i : wall_pressure_dofs)
       if (constraints.can_store_line(i) && !constraints.is_constrained(i))
         constraints.add_line(i);
@@ -454,6 +501,7 @@ namespace valvefsi
     output_state = iterate;
     output_rate  = old_rate;
     current_time = t0;
+    accepted_time = t0;
     // the initial flow rates start the state of Windkessel outflows
     state_ghosted = iterate;
     update_flow_rates(nullptr, false);
@@ -612,6 +660,8 @@ namespace valvefsi
         wall_d_new.add(dt, old_solution, dt * dt * (0.5 - beta), old_rate);
         wall_d_new.add(dt * dt * beta, new_rate);
         for (const auto l : pressure_local)
+          wall_d_new.begin()[l] = 0;
+        for (const auto l : non_wall_local)
           wall_d_new.begin()[l] = 0;
         work.equ(1.0 - s.alpha_f, wall_d_old);
         work.add(s.alpha_f, wall_d_new);
@@ -871,9 +921,10 @@ namespace valvefsi
     // (the flow rates of the accepted iterate are the last ones computed)
     for (auto &b : flow)
       const_cast<FluidBoundaryCondition<dim> *>(b.first)->end_step();
-    old_solution = iterate;
-    old_rate     = new_rate;
-    old_pressure = new_state; // u_{n+1}, p_{n+1} from update_state()
+    old_solution  = iterate;
+    old_rate      = new_rate;
+    old_pressure  = new_state; // u_{n+1}, p_{n+1} from update_state()
+    accepted_time = current_time;
     if (wall != nullptr)
       wall_d_old = wall_d_new;
   }
@@ -901,7 +952,25 @@ namespace valvefsi
   {
     follow_mesh(step);
     compute_fields(&step);
-    return assemble_residual(&step, false);
+    const double r = assemble_residual(&step, false);
+    // (the constraints may have moved the iterate: the state at t_{n+1}
+    // and the wall's displacement follow it)
+    update_state(&step);
+    return r;
+  }
+
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::reject_step()
+  {
+    output_state   = old_pressure; // u_n, p_n
+    output_rate    = old_rate;
+    iterate        = old_solution;
+    wall_d_new     = wall_d_old;
+    wall_d_current = wall_d_old;
+    current_time   = accepted_time;
   }
 
 
@@ -935,6 +1004,8 @@ namespace valvefsi
     options.time        = current_time;
     options.skip_faces  = &boundaries;
     options.cell_filter = &cell_filter;
+    if (wall != nullptr)
+      fields.wall_displacement = &wall_d_current;
     for (auto &b : bcs)
       if (b.second->has_face_terms())
         b.second->set_time(current_time);

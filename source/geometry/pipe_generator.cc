@@ -189,6 +189,11 @@ namespace valvefsi
                 "Geometry",
                 "Generator",
                 "the generator 'pipe' builds a 3D mesh; set Dimension = 3.");
+    check_input(!(params.artery && params.with_wall) ||
+                  params.wall_thickness > 0,
+                "Geometry/Pipe",
+                "Wall thickness",
+                "must be positive for the generator 'artery' with a wall.");
     if constexpr (dim == 3)
       {
         dealii::Triangulation<2> section;

@@ -320,10 +320,9 @@ namespace valvefsi
       fe.n_dofs_per_cell());
 
     const ConformingWall<dim> *wall = solver.conforming_wall();
-    const auto                 is_wall =
-      [&](const typename dealii::DoFHandler<dim>::active_cell_iterator &c) {
-        return wall != nullptr && wall->is_wall_cell(c->material_id());
-      };
+    const auto is_wall = [&](const auto &c) {
+      return wall != nullptr && wall->is_wall_cell(c->material_id());
+    };
     for (auto &g : forces)
       {
         check_input(!g.interface || wall != nullptr,

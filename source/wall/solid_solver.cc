@@ -288,7 +288,9 @@ namespace valvefsi
           gather(ev.d, D);
           gather(ev.v, V);
           gather(ev.a, A);
-          fv.reinit(cell);
+          fv.reinit(
+            static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
+              cell));
           std::fill(R.begin(), R.end(), 0.0);
           if (with_matrix)
             std::fill(K.begin(), K.end(), 0.0);
@@ -302,7 +304,10 @@ namespace valvefsi
                     boundaries.traction.find(cell->face(f)->boundary_id());
                   if (it == boundaries.traction.end())
                     continue;
-                  ffv.reinit(cell, f);
+                  ffv.reinit(
+                    static_cast<
+                      typename dealii::Triangulation<dim>::cell_iterator>(cell),
+                    f);
                   for (unsigned int q = 0; q < face_quadrature.size(); ++q)
                     {
                       it->second->function().vector_value(
@@ -376,13 +381,15 @@ namespace valvefsi
         dealii::AffineConstraints<double> increment(relevant);
         for (const auto &line : nonzero_constraints.get_lines())
           {
+            // x_k = sum c_j x_j + b: the update must make up the defect of
+            // the current iterate, b - (x_k - sum c_j x_j)
+            double defect = d_step(line.index);
+            for (const auto &e : line.entries)
+              defect -= e.second * d_step(e.first);
             increment.add_line(line.index);
             increment.add_entries(line.index, line.entries);
             increment.set_inhomogeneity(line.index,
-                                        line.entries.empty() ?
-                                          line.inhomogeneity -
-                                            d_step(line.index) :
-                                          line.inhomogeneity);
+                                        line.inhomogeneity - defect);
           }
         increment.close();
         assemble(evaluation(step), true, &increment);
@@ -636,7 +643,9 @@ namespace valvefsi
               D[ci.second][ci.first] = dv[i];
               V[ci.second][ci.first] = vv[i];
             }
-          fv.reinit(cell);
+          fv.reinit(
+            static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
+              cell));
           const auto e = cell_assembler.cell_energies(fv, fields);
           W += e.first;
           T += e.second;

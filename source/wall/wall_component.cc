@@ -125,6 +125,11 @@ namespace valvefsi
     prm.leave_subsection();
     with_fluid = std::find(components.begin(), components.end(), "fluid") !=
                  components.end();
+    check_input(params.density > 0 ||
+                  context.time.mode == TimeParameters::Mode::steady,
+                section,
+                "Density",
+                "must be positive for a transient run (the mass matrix).");
     if (!with_fluid)
       {
         check_input(params.material_ids.empty(),
@@ -153,6 +158,27 @@ namespace valvefsi
                 section,
                 "Energy",
                 "the energy columns are available for the wall alone.");
+    check_input(Expression<dim>(params.initial_displacement,
+                                dim,
+                                context.constants,
+                                section,
+                                "Initial displacement")
+                    .is_zero() &&
+                  Expression<dim>(params.initial_velocity,
+                                  dim,
+                                  context.constants,
+                                  section,
+                                  "Initial velocity")
+                    .is_zero(),
+                section,
+                "Initial velocity",
+                "with a fluid the wall starts undeformed with the fluid's "
+                "initial velocity (Fluid/Initial conditions); leave Initial "
+                "displacement and Initial velocity at zero.");
+    check_input(params.exact_displacement.empty(),
+                section,
+                "Exact displacement",
+                "the error columns are available for the wall alone.");
     for (const auto &b : params.boundaries)
       check_input(b.second.type != "displacement" &&
                     b.second.type != "traction",
@@ -206,6 +232,21 @@ namespace valvefsi
       }
     AssertThrow(!with_fluid || kinematics != nullptr,
                 dealii::ExcInternalError());
+    if (with_fluid)
+      {
+        // the mesh must have wall cells
+        unsigned int n = 0;
+        for (const auto &cell : context.triangulation.active_cell_iterators())
+          if (cell->is_locally_owned() && is_wall_cell(cell->material_id()))
+            ++n;
+        check_input(dealii::Utilities::MPI::sum(n, context.mpi_communicator) >
+                      0,
+                    "Wall",
+                    "Material ids",
+                    "no cell of the mesh has one of these material ids (a "
+                    "generator with a wall, e.g. 'artery', marks its wall "
+                    "cells with 1).");
+      }
     check_input(!with_fluid || mesh_moves,
                 "Scene",
                 "Components",
@@ -251,22 +292,8 @@ namespace valvefsi
   WallComponent<dim>::setup()
   {
     dealii::TimerOutput::Scope scope(context.timer, "wall: setup");
-    if (!solver)
-      {
-        // conforming FSI: check that the mesh has wall cells
-        unsigned int n = 0;
-        for (const auto &cell : context.triangulation.active_cell_iterators())
-          if (cell->is_locally_owned() && is_wall_cell(cell->material_id()))
-            ++n;
-        check_input(dealii::Utilities::MPI::sum(n, context.mpi_communicator) >
-                      0,
-                    "Wall",
-                    "Material ids",
-                    "no cell of the mesh has one of these material ids (a "
-                    "generator with a wall, e.g. 'artery', marks its wall "
-                    "cells with 1).");
-        return;
-      }
+    if (!solver) // conforming FSI: the fluid solves the wall
+      return;
     solver->setup();
     output = std::make_unique<FieldOutput<dim>>(context.output_directory,
                                                 "wall",

@@ -59,6 +59,9 @@ namespace valvefsi
     void
     accept_step(const TimeStepInfo &step) override;
 
+    void
+    reject_step() override;
+
     FunctionalValues
     functionals(const TimeStepInfo &step) override;
 

@@ -98,6 +98,10 @@ namespace valvefsi
     void
     accept_step(const TimeStepInfo &step);
 
+    /// Return to the state of t_n (a later block of the step failed).
+    void
+    reject_step();
+
     /// u_{n+1} and p_{n+1} (ghosted).
     const dealii::TrilinosWrappers::MPI::Vector &
     state() const;
@@ -270,6 +274,7 @@ namespace valvefsi
     dealii::TrilinosWrappers::MPI::Vector output_rate;   ///< udot_{n+1}
 
     double current_time     = 0;
+    double accepted_time    = 0; ///< of old_solution
     double constraints_time = -1e300;
 
     // moving mesh: mesh velocities in the fluid layout
@@ -289,6 +294,7 @@ namespace valvefsi
     // conforming wall
     const ConformingWall<dim>                   *wall = nullptr;
     std::vector<dealii::types::global_dof_index> wall_pressure_dofs;
+    std::vector<unsigned int> non_wall_local; ///< owned, on no wall cell
     dealii::TrilinosWrappers::MPI::Vector        wall_d_old, wall_d_new;
     dealii::TrilinosWrappers::MPI::Vector        wall_d_step, wall_d_current;
   };

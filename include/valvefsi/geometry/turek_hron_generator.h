@@ -10,7 +10,7 @@ namespace valvefsi
    * geometry. Channel [0, 2.5] x [0, 0.41], cylinder of radius 0.05 centred
    * at (0.2, 0.2), elastic flag [0.2 + sqrt(0.05^2 - 0.01^2), 0.6] x
    * [0.19, 0.21] attached to the cylinder (its left end is the cylinder's
-   * arc). The coarse mesh has 60 cells: one ring of 9 cells around the
+   * arc). The coarse mesh has 67 cells: one ring of 9 cells around the
    * cylinder (the one between the flag's edges is the flag's root), a
    * column left of it, and columns of 5 cells behind it whose middle cells
    * are the flag up to x = 0.6 and then widen toward the outflow.
