@@ -133,3 +133,21 @@ valvefsi_test(NAME fsi/turek-hron-fsi1-np2 LABEL quick NP 2 COMMAND
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/turek-hron-fsi1.prm
   --set Output/Format=none --set "Time/End time=1"
   --output-dir ${OUT}/fsi1-np2 --b-np 2 --all 1e-6 --floor 1e-6)
+
+# --- Fixed wall regions (where a valve's stent is sutured) -----------------
+# The CSM1 flag held by a region (its clamped end, x < 0.249) instead of a
+# boundary condition: the same Turek-Hron values.
+valvefsi_test(NAME wall/fixed-region-csm1 LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${PRM}/turek-hron-csm1.prm --output-dir ${OUT}/fixed-region-csm1
+  --set "Wall/Fixed region=x < 0.249 ? 1 : -1"
+  --set "Wall/Boundary conditions/clamped/Type=free" --set Output/Format=none
+  --check "ux(A):-7.187e-3:0.01" --check "uy(A):-66.10e-3:0.01")
+# The artery of fsi/added-mass with the band |z - 1.5| < 0.2 of its wall held:
+# no displacement there (exactly), the inlet still moves (free run: 0.0155).
+valvefsi_test(NAME fsi/fixed-region-artery LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/artery-added-mass.prm --output-dir ${OUT}/fixed-region-artery
+  --set "Wall/Fixed region=abs(z - 1.5) < 0.2 ? 1 : -1"
+  --check "ux(middle):0:1e-12:abs:absmax"
+  --check "ux(inlet):0.0155:0.25:rel:absmax")

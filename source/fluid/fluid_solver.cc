@@ -443,6 +443,15 @@ namespace valvefsi
         constraints,
         fe.component_mask(velocities));
     // ('slide' is part of add_slip_constraints)
+    for (const auto i : fixed_region_dofs<dim>(
+           dofs,
+           *geometry.reference,
+           data,
+           [this](const dealii::types::material_id id) {
+             return wall->is_wall_cell(id);
+           }))
+      if (constraints.can_store_line(i) && !constraints.is_constrained(i))
+        constraints.add_line(i);
     for (const auto i : wall_pressure_dofs)
       if (constraints.can_store_line(i) && !constraints.is_constrained(i))
         constraints.add_line(i);

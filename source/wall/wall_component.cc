@@ -74,6 +74,10 @@ namespace valvefsi
           }
       }
 
+    if (!params.fixed_region.empty())
+      wall_boundaries.fixed_region = std::make_unique<Expression<dim>>(
+        params.fixed_region, 1, context.constants, section, "Fixed region");
+
     // Displacement points "A: x, y; B: ..."
     for (const auto &item :
          dealii::Utilities::split_string_list(params.displacement_points, ';'))

@@ -106,6 +106,14 @@ namespace valvefsi
                       "expression per component); the columns L2_d_error and "
                       "H1_d_error of functionals.csv then hold the L2 norm of "
                       "the error and of its gradient. Empty: none.");
+    prm.declare_entry("Fixed region",
+                      "",
+                      Anything(),
+                      "Wall nodes held fixed wherever this expression of the "
+                      "reference coordinates is positive (e.g. the band where "
+                      "a valve's stent is sutured: 'abs(z - 5) < 0.5 ? 1 : "
+                      "-1'); empty: none. Only nodes of wall cells are held, "
+                      "including those on the fluid-wall interface.");
     prm.declare_entry("Load steps",
                       "1",
                       Integer(1),
@@ -188,6 +196,7 @@ namespace valvefsi
     energy               = prm.get_bool("Energy");
     load_steps           = prm.get_integer("Load steps");
     exact_displacement   = prm.get("Exact displacement");
+    fixed_region         = prm.get("Fixed region");
     newton.parse_parameters(prm);
     linear.parse_parameters(prm);
     prm.enter_subsection("Boundary conditions");

@@ -18,7 +18,9 @@
 
 #include <map>
 #include <memory>
+#include <functional>
 #include <set>
+#include <vector>
 
 namespace valvefsi
 {
@@ -35,7 +37,23 @@ namespace valvefsi
     /// dead-load tractions
     std::map<dealii::types::boundary_id, std::unique_ptr<Expression<dim>>>
       traction;
+    /// nodes of wall cells where this is positive are held fixed
+    std::unique_ptr<Expression<dim>> fixed_region;
   };
+
+  /**
+   * The DoFs of the first dim components (displacement or velocity) at the
+   * support points of the cells with @p is_wall whose reference position
+   * lies in @p data.fixed_region, for zero constraints (none without a
+   * region).
+   */
+  template <int dim>
+  std::vector<dealii::types::global_dof_index>
+  fixed_region_dofs(
+    const dealii::DoFHandler<dim>                                   &dofs,
+    const dealii::Mapping<dim>                                      &mapping,
+    const WallBoundaryData<dim>                                     &data,
+    const std::function<bool(const dealii::types::material_id)>     &is_wall);
 
   /**
    * The wall alone (no fluid): total-Lagrangian elastodynamics with the

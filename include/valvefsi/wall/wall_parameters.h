@@ -33,6 +33,7 @@ namespace valvefsi
     bool             energy = false;      ///< energy columns
     unsigned int     load_steps = 1;      ///< steady: load increments
     std::string      exact_displacement;  ///< "": no error functionals
+    std::string      fixed_region;        ///< "": none; else f(X) > 0
     NewtonParameters       newton;
     LinearSolverParameters linear;
 
