@@ -151,3 +151,15 @@ valvefsi_test(NAME fsi/fixed-region-artery LABEL quick COMMAND
   --set "Wall/Fixed region=abs(z - 1.5) < 0.2 ? 1 : -1"
   --check "ux(middle):0:1e-12:abs:absmax"
   --check "ux(inlet):0.0155:0.25:rel:absmax")
+
+# FSI2 (periodic, rho_s/rho_f = 10), refinement 1 to t = 25 (22 min): the
+# run must complete (the mesh motion follows the flag's swing) and the
+# frequencies of u_y(A) and lift over t >= 21 must be within 5 % of 2.0
+# (measured 1.925, -3.7 %). The amplitudes are not asserted: this mesh gives
+# 66 % / 57 % of the reference (see doc/design.md, section 4).
+valvefsi_test(NAME fsi/turek-hron-fsi2-frequency LABEL long COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${PRM}/turek-hron-fsi2.prm --output-dir ${OUT}/fsi2
+  --set Output/Format=none --set "Time/End time=25"
+  --oscillation "uy(A)|21|1.23e-3|80.6e-3|2.0|100,100,0.05"
+  --oscillation "lift(cylinder+interface)|21|0.88|234.2|2.0|100,100,0.05")

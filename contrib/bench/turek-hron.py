@@ -76,7 +76,8 @@ def main():
                     "assembly / solve / mesh [s/step]"], rows)
     md += ("\nReference: u_x(A) = 0.0227e-3, u_y(A) = 0.8209e-3, drag 14.295, lift 0.7638. "
            "The run goes in time to the steady state (240 steps); the baseline "
-           "differs only in the Newton settings.\n\n")
+           "differs only in the Newton settings. `linear` counts the direct solves "
+           "and the mesh motion's CG iterations.\n\n")
 
     plot2 = []
     if fsi2:
