@@ -536,8 +536,7 @@ namespace valvefsi
                   }
                 unsigned int newton = 0, lin = 0, passes = 0;
                 double       res = 0, coupled = -1, reference = -1;
-                for (unsigned int k = 1;
-                     ok && k <= scene.coupling_iterations;
+                for (unsigned int k = 1; ok && k <= scene.coupling_iterations;
                      ++k)
                   {
                     ++passes;
@@ -571,11 +570,11 @@ namespace valvefsi
                       }
                     coupled = std::sqrt(coupled);
                     if (scene.verbosity >= 2)
-                      pout << "    coupling pass " << k << ": |R| = "
-                           << std::scientific << std::setprecision(3)
-                           << coupled << " (" << coupled / reference
-                           << " of the predictor's)" << std::defaultfloat
-                           << std::endl;
+                      pout << "    coupling pass " << k
+                           << ": |R| = " << std::scientific
+                           << std::setprecision(3) << coupled << " ("
+                           << coupled / reference << " of the predictor's)"
+                           << std::defaultfloat << std::endl;
                     if (!std::isfinite(coupled))
                       {
                         ok             = false;
@@ -623,9 +622,9 @@ namespace valvefsi
                      << lin << "  |R| " << std::scientific
                      << std::setprecision(2) << res << std::defaultfloat;
                 if (scene.coupling_iterations > 1)
-                  pout << "  coupling " << passes << " |R_c| " << std::scientific
-                       << std::setprecision(2) << coupled / reference
-                       << std::defaultfloat;
+                  pout << "  coupling " << passes << " |R_c| "
+                       << std::scientific << std::setprecision(2)
+                       << coupled / reference << std::defaultfloat;
                 pout << "  " << std::fixed << std::setprecision(2)
                      << step_timer.wall_time() << " s" << std::defaultfloat;
                 for (const auto &c : components)

@@ -39,7 +39,7 @@ namespace valvefsi
 
   template <int dim>
   void
-  FluidAssembler<dim>::set_wall(const ConformingWall<dim> *wall,
+  FluidAssembler<dim>::set_wall(const ConformingWall<dim>  *wall,
                                 const dealii::Mapping<dim> *reference)
   {
     this->wall        = wall;
@@ -226,8 +226,7 @@ namespace valvefsi
       fields.wall_displacement != nullptr ?
         (*fields.wall_displacement).trilinos_vector()[0] :
         nullptr;
-    Assert(wall == nullptr || wall_data != nullptr,
-           dealii::ExcInternalError());
+    Assert(wall == nullptr || wall_data != nullptr, dealii::ExcInternalError());
     if (wall != nullptr)
       W.resize(n_s);
     Assert(fields.rate == nullptr ||
@@ -294,13 +293,8 @@ namespace valvefsi
             wf.displacement = &W;
             wf.velocity     = &U;
             wf.acceleration = fields.rate != nullptr ? &D : nullptr;
-            wall->cell_assembler().add_cell(*wall_values,
-                                            wf,
-                                            options.wall_factors,
-                                            n_c,
-                                            with_matrix,
-                                            Rv,
-                                            K);
+            wall->cell_assembler().add_cell(
+              *wall_values, wf, options.wall_factors, n_c, with_matrix, Rv, K);
           }
         else
           fe_values.reinit(

@@ -84,9 +84,8 @@ namespace valvefsi
           if (cell->is_locally_owned())
             {
               cell->get_dof_indices(local);
-              auto &v = wall->is_wall_cell(cell->material_id()) ?
-                          touched_wall :
-                          touched_fluid;
+              auto &v = wall->is_wall_cell(cell->material_id()) ? touched_wall :
+                                                                  touched_fluid;
               for (const auto i : local)
                 v[i] += 1.0;
             }
@@ -123,7 +122,7 @@ namespace valvefsi
           if (touched_wall[i] == 0.0)
             non_wall_local.push_back(owned.index_within_set(i));
         // Boundaries without fluid faces belong to the wall.
-        std::vector<double> has_fluid_face;
+        std::vector<double>                     has_fluid_face;
         std::vector<dealii::types::boundary_id> ids;
         for (const auto &b : bcs)
           ids.push_back(b.first);
@@ -443,13 +442,13 @@ namespace valvefsi
         constraints,
         fe.component_mask(velocities));
     // ('slide' is part of add_slip_constraints)
-    for (const auto i : fixed_region_dofs<dim>(
-           dofs,
-           *geometry.reference,
-           data,
-           [this](const dealii::types::material_id id) {
-             return wall->is_wall_cell(id);
-           }))
+    for (const auto i :
+         fixed_region_dofs<dim>(dofs,
+                                *geometry.reference,
+                                data,
+                                [this](const dealii::types::material_id id) {
+                                  return wall->is_wall_cell(id);
+                                }))
       if (constraints.can_store_line(i) && !constraints.is_constrained(i))
         constraints.add_line(i);
     for (const auto i : wall_pressure_dofs)
@@ -504,12 +503,12 @@ namespace valvefsi
     // The initial velocity satisfies the strongly imposed values at t0.
     make_constraints(t0);
     nonzero_constraints.distribute(iterate);
-    old_solution = iterate;
-    old_pressure = iterate;
-    new_rate     = old_rate;
-    output_state = iterate;
-    output_rate  = old_rate;
-    current_time = t0;
+    old_solution  = iterate;
+    old_pressure  = iterate;
+    new_rate      = old_rate;
+    output_state  = iterate;
+    output_rate   = old_rate;
+    current_time  = t0;
     accepted_time = t0;
     // the initial flow rates start the state of Windkessel outflows
     state_ghosted = iterate;
@@ -705,14 +704,13 @@ namespace valvefsi
         options.time = step->t_alpha_f();
         if (wall != nullptr)
           {
-            const auto  &sc   = step->scheme;
-            const double b    = 1.0 + sc.alpha_m - sc.alpha_f;
-            const double beta = 0.25 * b * b;
+            const auto  &sc          = step->scheme;
+            const double b           = 1.0 + sc.alpha_m - sc.alpha_f;
+            const double beta        = 0.25 * b * b;
             fields.wall_displacement = &wall_d_step;
-            options.wall_factors.cd =
-              sc.alpha_f * beta * step->dt / sc.gamma;
-            options.wall_factors.cv = sc.alpha_f;
-            options.wall_factors.ca = options.cm;
+            options.wall_factors.cd  = sc.alpha_f * beta * step->dt / sc.gamma;
+            options.wall_factors.cv  = sc.alpha_f;
+            options.wall_factors.ca  = options.cm;
             wall->set_time(options.time);
           }
       }

@@ -8,7 +8,6 @@
 #include <valvefsi/geometry/turek_hron_generator.h>
 
 #include <algorithm>
-
 #include <fstream>
 
 namespace valvefsi

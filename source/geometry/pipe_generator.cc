@@ -61,13 +61,13 @@ namespace valvefsi
   {
     prm.enter_subsection("Geometry");
     prm.enter_subsection("Pipe");
-    radius       = prm.get_double("Radius");
-    length       = prm.get_double("Length");
-    core_cells   = prm.get_integer("Core cells");
-    radial_cells = prm.get_integer("Radial cells");
-    axial_cells  = prm.get_integer("Axial cells");
-    wall_grading = prm.get_double("Wall grading");
-    core_size    = prm.get_double("Core size");
+    radius         = prm.get_double("Radius");
+    length         = prm.get_double("Length");
+    core_cells     = prm.get_integer("Core cells");
+    radial_cells   = prm.get_integer("Radial cells");
+    axial_cells    = prm.get_integer("Axial cells");
+    wall_grading   = prm.get_double("Wall grading");
+    core_size      = prm.get_double("Core size");
     wall_thickness = prm.get_double("Wall thickness");
     wall_cells     = prm.get_integer("Wall cells");
     prm.leave_subsection();
@@ -154,11 +154,11 @@ namespace valvefsi
       if (p.artery && p.with_wall)
         for (unsigned int side = 0; side < 4; ++side)
           {
-            const double c = std::cos(side * M_PI / 2),
-                         s = std::sin(side * M_PI / 2);
+            const double c   = std::cos(side * M_PI / 2),
+                         s   = std::sin(side * M_PI / 2);
             const auto point = [&](const unsigned int i, const unsigned int j) {
-              const double theta = (-1.0 + 2.0 * i / n) * M_PI / 4;
-              const double r = p.radius + p.wall_thickness * j / p.wall_cells;
+              const double   theta = (-1.0 + 2.0 * i / n) * M_PI / 4;
+              const double   r = p.radius + p.wall_thickness * j / p.wall_cells;
               const Point<2> q(r * std::cos(theta), r * std::sin(theta));
               return Point<2>(c * q[0] - s * q[1], s * q[0] + c * q[1]);
             };

@@ -57,25 +57,25 @@ namespace valvefsi
         Builder        b;
 
         // Ring around the cylinder: circle point k to box point k.
-        const double angles[9] = {-t,
-                                  t,
-                                  M_PI / 4,
-                                  M_PI / 2,
-                                  3 * M_PI / 4,
-                                  M_PI,
-                                  5 * M_PI / 4,
-                                  3 * M_PI / 2,
-                                  7 * M_PI / 4};
-        const Point<2> box[9]  = {{0.3, 0.19},
-                                 {0.3, 0.21},
-                                 {0.3, 0.3},
-                                 {0.2, 0.3},
-                                 {0.1, 0.3},
-                                 {0.1, 0.2},
-                                 {0.1, 0.1},
-                                 {0.2, 0.1},
-                                 {0.3, 0.1}};
-        const auto circle = [&](const unsigned int k) {
+        const double   angles[9] = {-t,
+                                    t,
+                                    M_PI / 4,
+                                    M_PI / 2,
+                                    3 * M_PI / 4,
+                                    M_PI,
+                                    5 * M_PI / 4,
+                                    3 * M_PI / 2,
+                                    7 * M_PI / 4};
+        const Point<2> box[9]    = {{0.3, 0.19},
+                                    {0.3, 0.21},
+                                    {0.3, 0.3},
+                                    {0.2, 0.3},
+                                    {0.1, 0.3},
+                                    {0.1, 0.2},
+                                    {0.1, 0.1},
+                                    {0.2, 0.1},
+                                    {0.3, 0.1}};
+        const auto     circle    = [&](const unsigned int k) {
           return C + r * Point<2>(std::cos(angles[k]), std::sin(angles[k]));
         };
         for (unsigned int k = 0; k < 9; ++k)
@@ -86,8 +86,8 @@ namespace valvefsi
         // Left column and the cells above and below the box.
         const double yl[5] = {0, 0.1, 0.2, 0.3, H};
         for (unsigned int j = 0; j < 4; ++j)
-          b.add({0, yl[j]}, {0.1, yl[j]}, {0, yl[j + 1]}, {0.1, yl[j + 1]},
-                false);
+          b.add(
+            {0, yl[j]}, {0.1, yl[j]}, {0, yl[j + 1]}, {0.1, yl[j + 1]}, false);
         for (const double x0 : {0.1, 0.2})
           {
             b.add({x0, 0}, {x0 + 0.1, 0}, {x0, 0.1}, {x0 + 0.1, 0.1}, false);
@@ -95,8 +95,8 @@ namespace valvefsi
           }
         // Columns behind the cylinder: the flag's band up to x = 0.6, then
         // widening.
-        const double xs[] = {0.3, 0.4, 0.5, 0.6, 0.7, 0.85, 1.0, 1.25, 1.5,
-                             2.0, L};
+        const double xs[] = {
+          0.3, 0.4, 0.5, 0.6, 0.7, 0.85, 1.0, 1.25, 1.5, 2.0, L};
         const auto band = [](const double x) {
           if (x <= 0.6 + 1e-12)
             return 0.01;
@@ -109,10 +109,10 @@ namespace valvefsi
         for (unsigned int i = 0; i + 1 < sizeof(xs) / sizeof(xs[0]); ++i)
           {
             const double x0 = xs[i], x1 = xs[i + 1];
-            const double y0[6] = {0, 0.1, 0.2 - band(x0), 0.2 + band(x0),
-                                  0.3, H};
-            const double y1[6] = {0, 0.1, 0.2 - band(x1), 0.2 + band(x1),
-                                  0.3, H};
+            const double y0[6] = {
+              0, 0.1, 0.2 - band(x0), 0.2 + band(x0), 0.3, H};
+            const double y1[6] = {
+              0, 0.1, 0.2 - band(x1), 0.2 + band(x1), 0.3, H};
             for (unsigned int j = 0; j < 5; ++j)
               b.add({x0, y0[j]},
                     {x1, y1[j]},

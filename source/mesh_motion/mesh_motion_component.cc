@@ -380,7 +380,6 @@ namespace valvefsi
             dofs, 0, slide_ids, homogeneous, *reference);
       }
     homogeneous.close();
-
   }
 
 

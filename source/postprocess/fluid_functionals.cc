@@ -319,8 +319,8 @@ namespace valvefsi
     std::vector<dealii::types::global_dof_index> cell_dofs(
       fe.n_dofs_per_cell());
 
-    const ConformingWall<dim> *wall = solver.conforming_wall();
-    const auto is_wall = [&](const auto &c) {
+    const ConformingWall<dim> *wall    = solver.conforming_wall();
+    const auto                 is_wall = [&](const auto &c) {
       return wall != nullptr && wall->is_wall_cell(c->material_id());
     };
     for (auto &g : forces)

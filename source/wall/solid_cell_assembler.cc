@@ -32,9 +32,9 @@ namespace valvefsi
                                     std::vector<double>         &K) const
   {
     Assert(fields.displacement != nullptr, dealii::ExcInternalError());
-    const unsigned int n_s = fv.dofs_per_cell;
-    const unsigned int n_q = fv.n_quadrature_points;
-    const auto        &Dc  = *fields.displacement;
+    const unsigned int                   n_s = fv.dofs_per_cell;
+    const unsigned int                   n_q = fv.n_quadrature_points;
+    const auto                          &Dc  = *fields.displacement;
     std::vector<Tensor<1, dim>>          dN(n_s);
     std::vector<double>                  N(n_s);
     std::vector<SymmetricTensor<2, dim>> B(dim * n_s), CB(dim * n_s);
@@ -106,8 +106,7 @@ namespace valvefsi
                 const double geo  = factors.cd * (dN[a] * S_dNb);
                 const double mass = mass_factor * N[a] * N[b];
                 for (unsigned int i = 0; i < dim; ++i)
-                  K[((i * n_c + i) * n_s + b) * n_s + a] +=
-                    (geo + mass) * JxW;
+                  K[((i * n_c + i) * n_s + b) * n_s + a] += (geo + mass) * JxW;
               }
             for (unsigned int j = 0; j < dim; ++j)
               {
@@ -142,7 +141,8 @@ namespace valvefsi
           for (unsigned int i = 0; i < dim; ++i)
             {
               for (unsigned int k = 0; k < dim; ++k)
-                F[i][k] += (*fields.displacement)[a][i] * fv.shape_grad(a, q)[k];
+                F[i][k] +=
+                  (*fields.displacement)[a][i] * fv.shape_grad(a, q)[k];
               if (fields.velocity != nullptr)
                 v[i] += (*fields.velocity)[a][i] * fv.shape_value(a, q);
             }

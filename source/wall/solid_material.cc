@@ -63,21 +63,20 @@ namespace valvefsi
                                  SymmetricTensor<4, dim>       &tangent) const
   {
     const double mu = constants.mu, kappa = constants.kappa;
-    const double J2 = dealii::determinant(C); // plane strain: C_33 = 1
+    const double J2 = dealii::determinant(C);   // plane strain: C_33 = 1
     const double a  = std::pow(J2, -1.0 / 3.0); // J^{-2/3}
     const double I1 = dealii::trace(C) + (3 - dim);
-    const SymmetricTensor<2, dim> Ci = dealii::invert(C);
-    const SymmetricTensor<2, dim> I  = dealii::unit_symmetric_tensor<dim>();
+    const SymmetricTensor<2, dim> Ci  = dealii::invert(C);
+    const SymmetricTensor<2, dim> I   = dealii::unit_symmetric_tensor<dim>();
     const SymmetricTensor<2, dim> dev = I - (I1 / 3.0) * Ci;
     S = mu * a * dev + 0.5 * kappa * (J2 - 1.0) * Ci;
     const SymmetricTensor<4, dim> CiCi = symmetric_product(Ci);
-    tangent = mu * a *
-                (-2.0 / 3.0 *
-                   (dealii::outer_product(dev, Ci) +
-                    dealii::outer_product(Ci, I)) +
-                 2.0 / 3.0 * I1 * CiCi) +
-              kappa * J2 * dealii::outer_product(Ci, Ci) -
-              kappa * (J2 - 1.0) * CiCi;
+    tangent =
+      mu * a *
+        (-2.0 / 3.0 *
+           (dealii::outer_product(dev, Ci) + dealii::outer_product(Ci, I)) +
+         2.0 / 3.0 * I1 * CiCi) +
+      kappa * J2 * dealii::outer_product(Ci, Ci) - kappa * (J2 - 1.0) * CiCi;
   }
 
 
@@ -109,7 +108,7 @@ namespace valvefsi
   {
     const SymmetricTensor<2, dim> I = dealii::unit_symmetric_tensor<dim>();
     const SymmetricTensor<2, dim> E = 0.5 * (C - I);
-    S = constants.lambda * dealii::trace(E) * I + 2.0 * constants.mu * E;
+    S       = constants.lambda * dealii::trace(E) * I + 2.0 * constants.mu * E;
     tangent = constants.lambda * dealii::outer_product(I, I) +
               2.0 * constants.mu * dealii::identity_tensor<dim>();
   }

@@ -68,9 +68,12 @@ namespace valvefsi
     std::vector<dealii::types::global_dof_index> result;
     if (!data.fixed_region)
       return result;
-    const auto                &fe = dofs.get_fe();
+    const auto                   &fe = dofs.get_fe();
     const dealii::Quadrature<dim> nodes(fe.get_unit_support_points());
-    dealii::FEValues<dim> fv(mapping, fe, nodes, dealii::update_quadrature_points);
+    dealii::FEValues<dim>         fv(mapping,
+                             fe,
+                             nodes,
+                             dealii::update_quadrature_points);
     std::vector<dealii::types::global_dof_index> local(fe.n_dofs_per_cell());
     for (const auto &cell : dofs.active_cell_iterators())
       if (!cell->is_artificial() && is_wall(cell->material_id()))
@@ -79,8 +82,7 @@ namespace valvefsi
           cell->get_dof_indices(local);
           for (unsigned int i = 0; i < local.size(); ++i)
             if (fe.system_to_component_index(i).first < dim &&
-                data.fixed_region->function().value(fv.quadrature_point(i)) >
-                  0)
+                data.fixed_region->function().value(fv.quadrature_point(i)) > 0)
               result.push_back(local[i]);
         }
     return result;
@@ -186,10 +188,10 @@ namespace valvefsi
           ScaledFunction<dim>(b.second->function(), scale),
           nonzero_constraints);
       }
-    for (const auto i : fixed_region_dofs<dim>(
-           dofs, reference_mapping, boundaries, [](const auto) {
-             return true;
-           }))
+    for (const auto i : fixed_region_dofs<dim>(dofs,
+                                               reference_mapping,
+                                               boundaries,
+                                               [](const auto) { return true; }))
       for (auto *c : {&zero_constraints, &nonzero_constraints})
         if (c->can_store_line(i) && !c->is_constrained(i))
           c->add_line(i);
@@ -211,7 +213,7 @@ namespace valvefsi
     e.d = &d_step;
     if (step == nullptr)
       {
-        e.factors      = {1.0, 0.0, 0.0, load_factor};
+        e.factors = {1.0, 0.0, 0.0, load_factor};
         e.time    = context.time.start_time;
         return e;
       }
@@ -267,8 +269,8 @@ namespace valvefsi
 
   template <int dim>
   double
-  SolidSolver<dim>::assemble(const Evaluation                        &ev,
-                             const bool                               with_matrix,
+  SolidSolver<dim>::assemble(const Evaluation &ev,
+                             const bool        with_matrix,
                              const dealii::AffineConstraints<double> *lifting)
   {
     const dealii::AffineConstraints<double> &constraints =
@@ -282,24 +284,24 @@ namespace valvefsi
     for (const auto &t : boundaries.traction)
       t.second->function().set_time(ev.time);
 
-    const unsigned int    n_s = fe_scalar.n_dofs_per_cell();
-    dealii::FEValues<dim> fv(reference_mapping,
+    const unsigned int                       n_s = fe_scalar.n_dofs_per_cell();
+    dealii::FEValues<dim>                    fv(reference_mapping,
                              fe_scalar,
                              quadrature,
                              dealii::update_values | dealii::update_gradients |
                                dealii::update_JxW_values |
                                dealii::update_quadrature_points);
-    dealii::FEFaceValues<dim> ffv(reference_mapping,
+    dealii::FEFaceValues<dim>                ffv(reference_mapping,
                                   fe_scalar,
                                   face_quadrature,
                                   dealii::update_values |
                                     dealii::update_JxW_values |
                                     dealii::update_quadrature_points);
     std::vector<std::array<double, dim + 1>> D(n_s), V(n_s), A(n_s);
-    std::vector<double>                      R(dim * n_s), K(dim * dim * n_s * n_s);
-    const unsigned int                       n = fe.n_dofs_per_cell();
-    dealii::FullMatrix<double>               local_matrix(n, n);
-    dealii::Vector<double>                   local_rhs(n), values(n);
+    std::vector<double>        R(dim * n_s), K(dim * dim * n_s * n_s);
+    const unsigned int         n = fe.n_dofs_per_cell();
+    dealii::FullMatrix<double> local_matrix(n, n);
+    dealii::Vector<double>     local_rhs(n), values(n);
     std::vector<dealii::types::global_dof_index> indices(n);
     dealii::Vector<double>                       t_values(dim);
     typename SolidCellAssembler<dim>::CellFields fields;
@@ -319,7 +321,7 @@ namespace valvefsi
               cell->get_dof_values(*vec, values);
               for (unsigned int i = 0; i < n; ++i)
                 {
-                  const auto ci          = fe.system_to_component_index(i);
+                  const auto ci            = fe.system_to_component_index(i);
                   out[ci.second][ci.first] = values[i];
                 }
             };
@@ -332,7 +334,8 @@ namespace valvefsi
           std::fill(R.begin(), R.end(), 0.0);
           if (with_matrix)
             std::fill(K.begin(), K.end(), 0.0);
-          cell_assembler.add_cell(fv, fields, ev.factors, dim, with_matrix, R, K);
+          cell_assembler.add_cell(
+            fv, fields, ev.factors, dim, with_matrix, R, K);
 
           if (cell->at_boundary())
             for (const auto f : cell->face_indices())
@@ -402,7 +405,7 @@ namespace valvefsi
                                     context.verbosity >= 2 &&
                                       dealii::Utilities::MPI::this_mpi_process(
                                         context.mpi_communicator) == 0);
-    double r_lift = 0;
+    double                     r_lift = 0;
     if (lifted)
       {
         // The reference residual for the tolerance: with the new boundary
@@ -477,13 +480,13 @@ namespace valvefsi
           assemble(evaluation(step), true);
         dealii::Timer timer;
         const double  eta = solver.forcing_term(it, r, r_previous, tol);
-        const auto    lin = solver.solve(matrix, update, residual, it == 0, eta);
+        const auto lin = solver.solve(matrix, update, residual, it == 0, eta);
         solve_time += timer.wall_time();
         report.linear_iterations += lin.iterations;
         zero_constraints.distribute(update);
-        previous      = x;
-        double alpha  = 1.0;
-        double r_new  = r;
+        previous     = x;
+        double alpha = 1.0;
+        double r_new = r;
         for (unsigned int ls = 0;; ++ls)
           {
             x = previous;
@@ -535,10 +538,7 @@ namespace valvefsi
                        "Initial velocity");
     d0.function().set_time(t0);
     v0.function().set_time(t0);
-    dealii::VectorTools::interpolate(reference_mapping,
-                                     dofs,
-                                     d0.function(),
-                                     x);
+    dealii::VectorTools::interpolate(reference_mapping, dofs, d0.function(), x);
     dealii::VectorTools::interpolate(reference_mapping,
                                      dofs,
                                      v0.function(),
@@ -657,15 +657,15 @@ namespace valvefsi
   std::pair<double, double>
   SolidSolver<dim>::energies() const
   {
-    const unsigned int    n_s = fe_scalar.n_dofs_per_cell();
-    const unsigned int    n   = fe.n_dofs_per_cell();
-    dealii::FEValues<dim> fv(reference_mapping,
+    const unsigned int                       n_s = fe_scalar.n_dofs_per_cell();
+    const unsigned int                       n   = fe.n_dofs_per_cell();
+    dealii::FEValues<dim>                    fv(reference_mapping,
                              fe_scalar,
                              quadrature,
                              dealii::update_values | dealii::update_gradients |
                                dealii::update_JxW_values);
-    std::vector<std::array<double, dim + 1>>     D(n_s), V(n_s);
-    dealii::Vector<double>                       dv(n), vv(n);
+    std::vector<std::array<double, dim + 1>> D(n_s), V(n_s);
+    dealii::Vector<double>                   dv(n), vv(n);
     typename SolidCellAssembler<dim>::CellFields fields;
     fields.displacement = &D;
     fields.velocity     = &V;

@@ -44,7 +44,8 @@ namespace valvefsi
     const std::string section = "Wall";
     for (const auto &b : params.boundaries)
       {
-        const std::string bsection = section + "/Boundary conditions/" + b.first;
+        const std::string bsection =
+          section + "/Boundary conditions/" + b.first;
         for (const auto id :
              context.boundary_names.ids(b.first, bsection, "Type"))
           {
@@ -88,8 +89,9 @@ namespace valvefsi
         check_input(colon != std::string::npos && colon > 0,
                     section,
                     "Displacement points",
-                    "expected 'name: x, y" + std::string(dim == 3 ? ", z" : "") +
-                      "' but found '" + item + "'.");
+                    "expected 'name: x, y" +
+                      std::string(dim == 3 ? ", z" : "") + "' but found '" +
+                      item + "'.");
         NamedPoint np;
         np.name = dealii::Utilities::trim(item.substr(0, colon));
         const auto coordinates =
@@ -97,13 +99,14 @@ namespace valvefsi
         check_input(coordinates.size() == dim,
                     section,
                     "Displacement points",
-                    "the point '" + np.name + "' needs " +
-                      std::to_string(dim) + " coordinates.");
+                    "the point '" + np.name + "' needs " + std::to_string(dim) +
+                      " coordinates.");
         for (unsigned int d = 0; d < dim; ++d)
           {
             try
               {
-                np.point[d] = dealii::Utilities::string_to_double(coordinates[d]);
+                np.point[d] =
+                  dealii::Utilities::string_to_double(coordinates[d]);
               }
             catch (...)
               {
@@ -208,16 +211,15 @@ namespace valvefsi
                     "'" + t + "' is not a non-negative integer.");
         wall_ids.insert(static_cast<dealii::types::material_id>(id));
       }
-    body_force    = std::make_unique<Expression<dim>>(params.body_force,
-                                                   dim,
-                                                   context.constants,
-                                                   section,
-                                                   "Body force");
-    fsi_assembler = std::make_unique<SolidCellAssembler<dim>>(
-      *material,
-      params.density,
-      params.damping,
-      body_force->is_zero() ? nullptr : &body_force->function());
+    body_force = std::make_unique<Expression<dim>>(
+      params.body_force, dim, context.constants, section, "Body force");
+    fsi_assembler =
+      std::make_unique<SolidCellAssembler<dim>>(*material,
+                                                params.density,
+                                                params.damping,
+                                                body_force->is_zero() ?
+                                                  nullptr :
+                                                  &body_force->function());
   }
 
 
@@ -379,9 +381,9 @@ namespace valvefsi
     if (exact && solver)
       {
         exact->function().set_time(step.t_new);
-        const auto &dofs = solver->dof_handler();
+        const auto               &dofs = solver->dof_handler();
         const dealii::QGauss<dim> quadrature(dofs.get_fe().degree + 2);
-        dealii::Vector<float> cell_errors(
+        dealii::Vector<float>     cell_errors(
           context.triangulation.n_active_cells());
         const auto norm = [&](const dealii::VectorTools::NormType type) {
           dealii::VectorTools::integrate_difference(solver->mapping(),
@@ -420,8 +422,8 @@ namespace valvefsi
         const auto  add      = [&](const auto &u) {
           for (unsigned int k = 0; k < points.size(); ++k)
             for (unsigned int d = 0; d < dim; ++d)
-              values.emplace_back(std::string(names[d]) + "(" +
-                                    points[k].name + ")",
+              values.emplace_back(std::string(names[d]) + "(" + points[k].name +
+                                    ")",
                                   u[k][d]);
         };
         if (solver)

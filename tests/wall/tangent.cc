@@ -47,8 +47,8 @@ material_error(const SolidMaterial<dim> &m, std::mt19937 &rng)
       {
         // dE_kl = e (symmetric): C changes by 2 e
         SymmetricTensor<2, dim> dE;
-        dE[k][l]           = 1;
-        const double    e  = 1e-6;
+        dE[k][l]       = 1;
+        const double e = 1e-6;
         m.stress(C + 2 * e * dE, Sp, dummy);
         m.stress(C - 2 * e * dE, Sm, dummy);
         const SymmetricTensor<2, dim> fd = (Sp - Sm) / (2 * e);
@@ -60,10 +60,10 @@ material_error(const SolidMaterial<dim> &m, std::mt19937 &rng)
     for (unsigned int l = k; l < dim; ++l)
       {
         SymmetricTensor<2, dim> dE;
-        dE[k][l]        = 1;
-        const double e  = 1e-6;
-        const double fd = (m.energy(C + 2 * e * dE) - m.energy(C - 2 * e * dE)) /
-                          (2 * e);
+        dE[k][l]       = 1;
+        const double e = 1e-6;
+        const double fd =
+          (m.energy(C + 2 * e * dE) - m.energy(C - 2 * e * dE)) / (2 * e);
         w_err = std::max(w_err, std::abs(fd - S * dE) / S.norm());
       }
   return std::max(max_err, w_err);
@@ -82,10 +82,10 @@ element_error(const SolidMaterial<dim> &m,
   GridGenerator::hyper_cube(tria, 0, 1);
   tria.refine_global(1);
   GridTools::distort_random(0.2, tria, true, 7);
-  FE_Q<dim>          fe(degree);
-  QGauss<dim>        quadrature(degree + 1);
-  MappingQ1<dim>     mapping;
-  FEValues<dim>      fv(mapping,
+  FE_Q<dim>      fe(degree);
+  QGauss<dim>    quadrature(degree + 1);
+  MappingQ1<dim> mapping;
+  FEValues<dim>  fv(mapping,
                    fe,
                    quadrature,
                    update_values | update_gradients | update_JxW_values |
@@ -99,7 +99,7 @@ element_error(const SolidMaterial<dim> &m,
   typename SolidCellAssembler<dim>::Factors f;
   if (dynamic)
     f = {0.6, 20.0, 300.0};
-  const unsigned int n_s = fe.n_dofs_per_cell();
+  const unsigned int                       n_s = fe.n_dofs_per_cell();
   std::uniform_real_distribution<double>   u(-0.15, 0.15);
   std::vector<std::array<double, dim + 1>> x(n_s), p(n_s), d0(n_s), v0(n_s),
     a0(n_s);
@@ -112,8 +112,10 @@ element_error(const SolidMaterial<dim> &m,
         v0[a][i] = u(rng);
         a0[a][i] = u(rng);
       }
-  const auto residual = [&](const double e, std::vector<double> &R,
-                            std::vector<double> &K, const bool with_matrix) {
+  const auto residual = [&](const double         e,
+                            std::vector<double> &R,
+                            std::vector<double> &K,
+                            const bool           with_matrix) {
     std::vector<std::array<double, dim + 1>> d(n_s), v(n_s), acc(n_s);
     for (unsigned int a = 0; a < n_s; ++a)
       for (unsigned int i = 0; i < dim; ++i)
@@ -159,12 +161,12 @@ template <int dim>
 bool
 run(std::mt19937 &rng)
 {
-  bool               ok = true;
-  const auto         c  = ElasticConstants::from_young_poisson(2.5, 0.35);
+  bool       ok = true;
+  const auto c  = ElasticConstants::from_young_poisson(2.5, 0.35);
   register_solid_materials<dim>();
   for (const std::string name : {"neo-Hookean", "St. Venant-Kirchhoff"})
     {
-      const auto   m   = SolidMaterialRegistry<dim>::instance().create(name, c);
+      const auto   m = SolidMaterialRegistry<dim>::instance().create(name, c);
       const double emat = material_error(*m, rng);
       std::cout << dim << "D " << name << ": material tangent " << emat
                 << std::endl;

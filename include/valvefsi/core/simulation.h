@@ -39,11 +39,11 @@ namespace valvefsi
     unsigned int             dimension = 2;
     std::vector<std::string> components;
     std::string              constants;
-    std::string              output_directory = "output";
-    unsigned int             verbosity        = 1;
-    std::string              output_format    = "vtu";
-    unsigned int             output_interval  = 1;
-    unsigned int             mapping_degree   = 0;
+    std::string              output_directory    = "output";
+    unsigned int             verbosity           = 1;
+    std::string              output_format       = "vtu";
+    unsigned int             output_interval     = 1;
+    unsigned int             mapping_degree      = 0;
     unsigned int             coupling_iterations = 1;
     double                   coupling_tolerance  = 0;
 
@@ -144,14 +144,14 @@ namespace valvefsi
     std::vector<std::unique_ptr<Component<dim>>>      components;
     std::unique_ptr<FunctionalsWriter>                functionals_writer;
 
-    dealii::Timer wall_timer;
-    unsigned int  steps_done           = 0;
-    double        current_time         = 0;
-    unsigned long nonlinear_iterations = 0;
-    unsigned long long            coupling_passes = 0;
+    dealii::Timer      wall_timer;
+    unsigned int       steps_done           = 0;
+    double             current_time         = 0;
+    unsigned long      nonlinear_iterations = 0;
+    unsigned long long coupling_passes      = 0;
     /// components in the order of their solve_step() calls
     std::vector<Component<dim> *> solve_sequence;
-    unsigned long linear_iterations    = 0;
+    unsigned long                 linear_iterations = 0;
   };
 
   /// Print every parameter (with the values of @p input) to stdout.

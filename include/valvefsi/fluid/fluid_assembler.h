@@ -65,8 +65,7 @@ namespace valvefsi
       const dealii::TrilinosWrappers::MPI::Vector *mesh_velocity = nullptr;
       /// conforming wall: its displacement at t_{n+alpha_f} in the
       /// velocity components (nullptr: no wall)
-      const dealii::TrilinosWrappers::MPI::Vector *wall_displacement =
-        nullptr;
+      const dealii::TrilinosWrappers::MPI::Vector *wall_displacement = nullptr;
     };
 
     struct Options
@@ -140,7 +139,7 @@ namespace valvefsi
      * cell touches); fluid cells as before.
      */
     void
-    set_wall(const ConformingWall<dim> *wall,
+    set_wall(const ConformingWall<dim>  *wall,
              const dealii::Mapping<dim> *reference);
 
   private:

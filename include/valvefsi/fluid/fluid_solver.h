@@ -295,8 +295,8 @@ namespace valvefsi
     const ConformingWall<dim>                   *wall = nullptr;
     std::vector<dealii::types::global_dof_index> wall_pressure_dofs;
     std::vector<unsigned int> non_wall_local; ///< owned, on no wall cell
-    dealii::TrilinosWrappers::MPI::Vector        wall_d_old, wall_d_new;
-    dealii::TrilinosWrappers::MPI::Vector        wall_d_step, wall_d_current;
+    dealii::TrilinosWrappers::MPI::Vector wall_d_old, wall_d_new;
+    dealii::TrilinosWrappers::MPI::Vector wall_d_step, wall_d_current;
   };
 } // namespace valvefsi
 

@@ -29,13 +29,13 @@ namespace valvefsi
    */
   struct PipeParameters
   {
-    double       radius       = 1;
-    double       length       = 5;
-    unsigned int core_cells   = 2;
-    unsigned int radial_cells = 3;
-    unsigned int axial_cells  = 10;
-    double       wall_grading = 0.5;
-    double       core_size    = 0.4;
+    double       radius         = 1;
+    double       length         = 5;
+    unsigned int core_cells     = 2;
+    unsigned int radial_cells   = 3;
+    unsigned int axial_cells    = 10;
+    double       wall_grading   = 0.5;
+    double       core_size      = 0.4;
     double       wall_thickness = 0.15; ///< artery
     unsigned int wall_cells     = 2;    ///< artery: layers through the wall
     bool         artery         = false;

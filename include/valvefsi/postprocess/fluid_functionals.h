@@ -83,8 +83,8 @@ namespace valvefsi
       std::string                          name;
       std::set<dealii::types::boundary_id> ids;
       /// the group includes the fluid-wall interface ('interface')
-      bool                                 interface = false;
-      std::vector<bool>                    cell_filter;
+      bool              interface = false;
+      std::vector<bool> cell_filter;
       /// locally owned velocity DoFs on the group with their component
       std::vector<std::pair<dealii::types::global_dof_index, unsigned int>>
         dofs;

@@ -16,9 +16,9 @@
 #include <valvefsi/wall/solid_cell_assembler.h>
 #include <valvefsi/wall/wall_parameters.h>
 
+#include <functional>
 #include <map>
 #include <memory>
-#include <functional>
 #include <set>
 #include <vector>
 
@@ -50,10 +50,10 @@ namespace valvefsi
   template <int dim>
   std::vector<dealii::types::global_dof_index>
   fixed_region_dofs(
-    const dealii::DoFHandler<dim>                                   &dofs,
-    const dealii::Mapping<dim>                                      &mapping,
-    const WallBoundaryData<dim>                                     &data,
-    const std::function<bool(const dealii::types::material_id)>     &is_wall);
+    const dealii::DoFHandler<dim>                               &dofs,
+    const dealii::Mapping<dim>                                  &mapping,
+    const WallBoundaryData<dim>                                 &data,
+    const std::function<bool(const dealii::types::material_id)> &is_wall);
 
   /**
    * The wall alone (no fluid): total-Lagrangian elastodynamics with the

@@ -4,8 +4,8 @@
 #include <deal.II/base/mpi_remote_point_evaluation.h>
 
 #include <valvefsi/core/component.h>
-#include <valvefsi/wall/conforming_wall.h>
 #include <valvefsi/postprocess/field_output.h>
+#include <valvefsi/wall/conforming_wall.h>
 #include <valvefsi/wall/solid_material.h>
 #include <valvefsi/wall/solid_solver.h>
 #include <valvefsi/wall/wall_parameters.h>
@@ -101,22 +101,22 @@ namespace valvefsi
       dealii::Point<dim> point;
     };
 
-    const SceneContext<dim>                            &context;
-    WallParameters                                      params;
-    std::unique_ptr<SolidMaterial<dim>>                 material;
-    WallBoundaryData<dim>                               wall_boundaries;
-    std::unique_ptr<SolidSolver<dim>>                   solver;
+    const SceneContext<dim>            &context;
+    WallParameters                      params;
+    std::unique_ptr<SolidMaterial<dim>> material;
+    WallBoundaryData<dim>               wall_boundaries;
+    std::unique_ptr<SolidSolver<dim>>   solver;
     // conforming FSI
-    bool                                                with_fluid = false;
-    std::set<dealii::types::material_id>                wall_ids;
-    std::unique_ptr<Expression<dim>>                    body_force;
-    std::unique_ptr<SolidCellAssembler<dim>>            fsi_assembler;
-    const WallKinematics<dim>                          *kinematics = nullptr;
-    std::unique_ptr<FieldOutput<dim>>                   output;
-    std::vector<NamedPoint>                             points;
-    std::unique_ptr<Expression<dim>>                    exact;
-    dealii::Utilities::MPI::RemotePointEvaluation<dim>  point_cache;
-    bool                                                points_ready = false;
+    bool                                               with_fluid = false;
+    std::set<dealii::types::material_id>               wall_ids;
+    std::unique_ptr<Expression<dim>>                   body_force;
+    std::unique_ptr<SolidCellAssembler<dim>>           fsi_assembler;
+    const WallKinematics<dim>                         *kinematics = nullptr;
+    std::unique_ptr<FieldOutput<dim>>                  output;
+    std::vector<NamedPoint>                            points;
+    std::unique_ptr<Expression<dim>>                   exact;
+    dealii::Utilities::MPI::RemotePointEvaluation<dim> point_cache;
+    bool                                               points_ready = false;
   };
 } // namespace valvefsi
 

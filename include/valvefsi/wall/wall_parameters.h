@@ -23,18 +23,18 @@ namespace valvefsi
     std::string      material = "neo-Hookean";
     ElasticConstants constants;
     double           density = 1;
-    double           damping = 0; ///< a of rho (y'' + a y')
-    std::string      body_force;  ///< per unit mass, reference configuration
-    unsigned int     degree = 0;  ///< 0: Fluid/Degree (FSI) or 2 (alone)
+    double           damping = 0;  ///< a of rho (y'' + a y')
+    std::string      body_force;   ///< per unit mass, reference configuration
+    unsigned int     degree = 0;   ///< 0: Fluid/Degree (FSI) or 2 (alone)
     std::string      material_ids; ///< cells of the wall; "": see doc
     std::string      initial_displacement;
     std::string      initial_velocity;
     std::string      displacement_points; ///< "A: x, y; B: ..."
-    bool             energy = false;      ///< energy columns
+    bool             energy     = false;  ///< energy columns
     unsigned int     load_steps = 1;      ///< steady: load increments
     std::string      exact_displacement;  ///< "": no error functionals
     std::string      fixed_region;        ///< "": none; else f(X) > 0
-    NewtonParameters       newton;
+    NewtonParameters newton;
     LinearSolverParameters linear;
 
     struct Boundary
