@@ -7,6 +7,7 @@ namespace valvefsi
     : alpha_m(0.5 * (3.0 - rho_inf) / (1.0 + rho_inf))
     , alpha_f(1.0 / (1.0 + rho_inf))
     , gamma(0.5 + alpha_m - alpha_f)
+    , beta(0.25 * (1.0 + alpha_m - alpha_f) * (1.0 + alpha_m - alpha_f))
     , rho_infinity(rho_inf)
   {}
 

@@ -95,10 +95,10 @@ namespace valvefsi
                                                           relevant,
                                                           comm);
         fluid_marks = touched_fluid;
-        wall_pressure_dofs.clear();
+        wall_zero_dofs.clear();
         for (const auto i : relevant)
           if (fluid_marks[i] == 0.0)
-            wall_pressure_dofs.push_back(i); // (the pressure ones below)
+            wall_zero_dofs.push_back(i); // (the pressure ones below)
         {
           // keep the pressure unknowns among them
           std::vector<bool> is_pressure(relevant.n_elements(), false);
@@ -111,11 +111,20 @@ namespace valvefsi
                     is_pressure[relevant.index_within_set(local[i])] = true;
               }
           std::vector<dealii::types::global_dof_index> kept;
-          for (const auto i : wall_pressure_dofs)
+          for (const auto i : wall_zero_dofs)
             if (is_pressure[relevant.index_within_set(i)])
               kept.push_back(i);
-          wall_pressure_dofs.swap(kept);
+          wall_zero_dofs.swap(kept);
         }
+        // and the velocity unknowns of Wall/Fixed region (fixed in time)
+        for (const auto i : fixed_region_dofs<dim>(
+               dofs,
+               *geometry.reference,
+               wall->boundary_data(),
+               [this](const dealii::types::material_id id) {
+                 return wall->is_wall_cell(id);
+               }))
+          wall_zero_dofs.push_back(i);
         // owned velocity unknowns of no wall cell: zero wall displacement
         non_wall_local.clear();
         for (const auto i : owned)
@@ -442,16 +451,7 @@ namespace valvefsi
         constraints,
         fe.component_mask(velocities));
     // ('slide' is part of add_slip_constraints)
-    for (const auto i :
-         fixed_region_dofs<dim>(dofs,
-                                *geometry.reference,
-                                data,
-                                [this](const dealii::types::material_id id) {
-                                  return wall->is_wall_cell(id);
-                                }))
-      if (constraints.can_store_line(i) && !constraints.is_constrained(i))
-        constraints.add_line(i);
-    for (const auto i : wall_pressure_dofs)
+    for (const auto i : wall_zero_dofs)
       if (constraints.can_store_line(i) && !constraints.is_constrained(i))
         constraints.add_line(i);
   }
@@ -661,8 +661,7 @@ namespace valvefsi
     if (wall != nullptr)
       {
         // d_{n+1} = d_n + dt u_n + dt^2 ((1/2 - beta) a_n + beta a_{n+1})
-        const double b    = 1.0 + s.alpha_m - s.alpha_f;
-        const double beta = 0.25 * b * b;
+        const double beta = s.beta;
         const double dt   = step->dt;
         wall_d_new        = wall_d_old;
         wall_d_new.add(dt, old_solution, dt * dt * (0.5 - beta), old_rate);
@@ -705,8 +704,7 @@ namespace valvefsi
         if (wall != nullptr)
           {
             const auto  &sc          = step->scheme;
-            const double b           = 1.0 + sc.alpha_m - sc.alpha_f;
-            const double beta        = 0.25 * b * b;
+            const double beta        = sc.beta;
             fields.wall_displacement = &wall_d_step;
             options.wall_factors.cd  = sc.alpha_f * beta * step->dt / sc.gamma;
             options.wall_factors.cv  = sc.alpha_f;

@@ -46,13 +46,6 @@ namespace valvefsi
       const dealii::Function<dim> &f;
       const double                 s;
     };
-
-    double
-    newmark_beta(const GeneralizedAlpha &s)
-    {
-      const double b = 1.0 + s.alpha_m - s.alpha_f;
-      return 0.25 * b * b;
-    }
   } // namespace
 
 
@@ -125,8 +118,12 @@ namespace valvefsi
   {
     const MPI_Comm comm = context.mpi_communicator;
     dofs.distribute_dofs(fe);
-    owned    = dofs.locally_owned_dofs();
-    relevant = dealii::DoFTools::extract_locally_relevant_dofs(dofs);
+    owned      = dofs.locally_owned_dofs();
+    relevant   = dealii::DoFTools::extract_locally_relevant_dofs(dofs);
+    fixed_dofs = fixed_region_dofs<dim>(dofs,
+                                        reference_mapping,
+                                        boundaries,
+                                        [](const auto) { return true; });
     make_constraints(context.time.start_time);
 
     solver.invalidate();
@@ -188,10 +185,7 @@ namespace valvefsi
           ScaledFunction<dim>(b.second->function(), scale),
           nonzero_constraints);
       }
-    for (const auto i : fixed_region_dofs<dim>(dofs,
-                                               reference_mapping,
-                                               boundaries,
-                                               [](const auto) { return true; }))
+    for (const auto i : fixed_dofs)
       for (auto *c : {&zero_constraints, &nonzero_constraints})
         if (c->can_store_line(i) && !c->is_constrained(i))
           c->add_line(i);
@@ -218,7 +212,7 @@ namespace valvefsi
         return e;
       }
     const auto  &s    = step->scheme;
-    const double beta = newmark_beta(s);
+    const double beta = s.beta;
     const double dt   = step->dt;
     e.v               = &v_step;
     e.a               = &a_step;
@@ -241,7 +235,7 @@ namespace valvefsi
         return;
       }
     const auto  &s    = step->scheme;
-    const double beta = newmark_beta(s);
+    const double beta = s.beta;
     const double dt   = step->dt;
     // a_{n+1} = (d_{n+1} - d_n - dt v_n) / (beta dt^2)
     //           - (1 - 2 beta) / (2 beta) a_n

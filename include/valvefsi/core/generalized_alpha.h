@@ -13,7 +13,10 @@ namespace valvefsi
    * amplification matrix at infinite time step:
    *   alpha_m = (3 - rho_inf) / (2 (1 + rho_inf)),
    *   alpha_f = 1 / (1 + rho_inf),
-   *   gamma   = 1/2 + alpha_m - alpha_f   (second-order accuracy).
+   *   gamma   = 1/2 + alpha_m - alpha_f   (second-order accuracy),
+   *   beta    = (1 + alpha_m - alpha_f)^2 / 4 (the Newmark parameter of a
+   *             second-order field such as a solid's displacement,
+   *             Bazilevs et al. 2008).
    * For a field y with rate ydot:
    *   y_{n+1}        = y_n + dt ydot_n + gamma dt (ydot_{n+1} - ydot_n),
    *   ydot_{n+alpha_m} = ydot_n + alpha_m (ydot_{n+1} - ydot_n),
@@ -29,6 +32,7 @@ namespace valvefsi
     double alpha_m;
     double alpha_f;
     double gamma;
+    double beta;
     double rho_infinity;
   };
 

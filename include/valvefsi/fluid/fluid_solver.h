@@ -292,8 +292,10 @@ namespace valvefsi
     std::vector<FluidLinearSolver::LowRankTerm> low_rank;
 
     // conforming wall
-    const ConformingWall<dim>                   *wall = nullptr;
-    std::vector<dealii::types::global_dof_index> wall_pressure_dofs;
+    const ConformingWall<dim> *wall = nullptr;
+    /// zero lines of the wall: pressure unknowns of no fluid cell and the
+    /// velocity unknowns of Wall/Fixed region
+    std::vector<dealii::types::global_dof_index> wall_zero_dofs;
     std::vector<unsigned int> non_wall_local; ///< owned, on no wall cell
     dealii::TrilinosWrappers::MPI::Vector wall_d_old, wall_d_new;
     dealii::TrilinosWrappers::MPI::Vector wall_d_step, wall_d_current;

@@ -172,6 +172,8 @@ namespace valvefsi
     dealii::DoFHandler<dim>           dofs;
     dealii::IndexSet                  owned, relevant;
     dealii::AffineConstraints<double> zero_constraints, nonzero_constraints;
+    /// DoFs of Fixed region (found once in setup())
+    std::vector<dealii::types::global_dof_index> fixed_dofs;
 
     dealii::TrilinosWrappers::SparseMatrix matrix;
     FluidLinearSolver                      solver;
