@@ -131,6 +131,40 @@ valvefsi_test(NAME mesh/inversion-stop LABEL quick COMMAND
   --expect-status diverged --expect-message "Jacobian ratio"
   --expect-file fluid_last_good.pvd --expect-file mesh_last_good.pvd)
 
+# Elastic mesh motion under a bump of depth 0.6 pushed into the top of the
+# unit square (tests/prm/gcl-elastic-2d.prm). The uniform flow is preserved
+# to round-off by every formulation (geometric conservation). With the
+# stiffening of the undeformed cells the mesh would invert and the run stops
+# at t = 0.8; with J of the cells at the start of each step (compressed cells
+# stiffen) it completes with min J/J_ref 0.26, and the total displacement
+# returns exactly to zero with the boundary (t = 2). The incremental
+# formulation also completes (0.35) but drifts: min J/J_ref 0.93 at t = 2.
+valvefsi_test(NAME mesh/stiffening-undeformed-stops LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/gcl-elastic-2d.prm --output-dir ${OUT}/stiffening-undeformed
+  --set "Scene/Constants=A=0.6"
+  --expect-status diverged --expect-message "Jacobian ratio")
+valvefsi_test(NAME mesh/stiffening-current LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/gcl-elastic-2d.prm --output-dir ${OUT}/stiffening-current
+  --set "Scene/Constants=A=0.6" --set "Time/End time=2"
+  --set "Mesh motion/Stiffening Jacobian=current"
+  --check "L2_u_error:0:1e-12:abs:max" --check "L2_p_error:0:1e-12:abs:max"
+  --check "min_J:0.6:0.4:abs:min" --check "min_J:1:1e-10:abs" --check "time:2:1e-12")
+valvefsi_test(NAME mesh/stiffening-incremental LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/gcl-elastic-2d.prm --output-dir ${OUT}/stiffening-incremental
+  --set "Scene/Constants=A=0.6" --set "Time/End time=2"
+  --set "Mesh motion/Formulation=incremental"
+  --check "L2_u_error:0:1e-12:abs:max" --check "L2_p_error:0:1e-12:abs:max"
+  --check "min_J:0.6:0.4:abs:min" --check "time:2:1e-12")
+# The matrix reassembled every step on the moved mesh, np = 2 against np = 1.
+valvefsi_test(NAME mpi/stiffening-current-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${TPRM}/gcl-elastic-2d.prm
+  --set "Scene/Constants=A=0.6" --set "Mesh motion/Stiffening Jacobian=current"
+  --output-dir ${OUT}/stiffening-current-np2 --b-np 2 --all 1e-8 --floor 1e-6)
+
 # --- LV pressure inflow and resistance outflow (Hsu et al. 2015 setup) -----
 # The mean inflow pressure follows the LV table in mmHg x 1333.22 (0.2 %;
 # backflow stabilization off at the inflow, where it adds about

@@ -152,14 +152,17 @@ valvefsi_test(NAME fsi/fixed-region-artery LABEL quick COMMAND
   --check "ux(middle):0:1e-12:abs:absmax"
   --check "ux(inlet):0.0155:0.25:rel:absmax")
 
-# FSI2 (periodic, rho_s/rho_f = 10), refinement 1 to t = 25 (22 min): the
-# run must complete (the mesh motion follows the flag's swing) and the
-# frequencies of u_y(A) and lift over t >= 21 must be within 5 % of 2.0
-# (measured 1.925, -3.7 %). The amplitudes are not asserted: this mesh gives
-# 66 % / 57 % of the reference (see doc/design.md, section 4).
-valvefsi_test(NAME fsi/turek-hron-fsi2-frequency LABEL long COMMAND
+# FSI2 (periodic, rho_s/rho_f = 10; Turek & Hron 2006: u_y(A) = 1.23e-3
+# +- 80.6e-3 [2.0], lift = 0.88 +- 234.2 [2.0]). The scene kicks the flag
+# (body force 10 for 2.2 < t < 2.3) so the oscillation starts at half its
+# final amplitude instead of growing out of the wake for 15 s.
+# Quick: refinement 1, the first period after the kick (2.5 <= t <= 3.6):
+# the frequency of u_y(A) and of the lift within 5 % of 2.0 (measured 1.998
+# and 1.968); the flag swings at least 40 % / 30 % of the reference amplitude
+# (measured 0.0445, 91.3: the oscillation is still growing).
+valvefsi_test(NAME fsi/turek-hron-fsi2-first-period LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
-  --prm ${PRM}/turek-hron-fsi2.prm --output-dir ${OUT}/fsi2
-  --set Output/Format=none --set "Time/End time=25"
-  --oscillation "uy(A)|21|1.23e-3|80.6e-3|2.0|100,100,0.05"
-  --oscillation "lift(cylinder+interface)|21|0.88|234.2|2.0|100,100,0.05")
+  --prm ${PRM}/turek-hron-fsi2.prm --output-dir ${OUT}/fsi2-first-period
+  --set Output/Format=none --set "Time/End time=3.6"
+  --oscillation "uy(A)|2.5:3.6|1.23e-3|80.6e-3|2.0|100,0.6,0.05"
+  --oscillation "lift(cylinder+interface)|2.5:3.6|0.88|234.2|2.0|100,0.7,0.05")

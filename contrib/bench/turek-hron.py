@@ -10,8 +10,9 @@ motion.
   (textbook Newton: new Jacobian every iteration, constant-velocity
   predictor) runs on the middle mesh in the same invocation.
 - FSI2 (periodic, rho_s/rho_f = 10; prm/turek-hron-fsi2.prm), with --fsi2:
-  refinement 0 and 1 (and 2 with --fsi2-fine), dt = 0.002 to t = 15;
-  mean, amplitude and frequency of u_y(A) and lift over t >= 11.
+  refinement 0 and 1 (and 2 with --fsi2-fine), dt = 0.002 to t = 8 with
+  the scene's kick of the flag at t = 2.2; mean, amplitude and frequency of
+  u_y(A) and lift over t >= 5 (the limit cycle).
 
 Writes doc/benchmarks/turek-hron.md and turek-hron.png.
 
@@ -32,6 +33,7 @@ FSI1 = {"ux(A)": 0.0227e-3, "uy(A)": 0.8209e-3,
 # mean, amplitude, frequency
 FSI2 = {"uy(A)": (1.23e-3, 80.6e-3, 2.0),
         "lift(cylinder+interface)": (0.88, 234.2, 2.0)}
+FSI2_T0 = 5.0
 BASELINE = ["Fluid/Nonlinear solver/Jacobian update=every iteration",
             "Fluid/Nonlinear solver/Predictor=constant velocity"]
 
@@ -91,7 +93,7 @@ def main():
             row = [ref, info["dofs"]["total"], info["steps"], "%.0f" % info["wall_time"]]
             worst = 0.0
             for key, (mean_r, amp_r, f_r) in FSI2.items():
-                mean, amp, f, periods = oscillation(csv_rows, key, 11.0)
+                mean, amp, f, periods = oscillation(csv_rows, key, FSI2_T0)
                 ea, ef = abs(amp / amp_r - 1), abs(f / f_r - 1)
                 worst = max(worst, ea, ef)
                 row.append("%.4g ± %.4g [%.3f]" % (mean, amp, f))
@@ -105,8 +107,9 @@ def main():
                         "error amplitude / frequency", "lift", "error amplitude / frequency",
                         "assembly / solve / mesh [s/step]"], rows)
         md += ("\nReference: u_y(A) = 1.23e-3 ± 80.6e-3 [2.0], lift = 0.88 ± 234.2 [2.0]; "
-               "statistics over t ≥ 11 of a run from rest to t = 15, dt = 0.002, "
-               "spectral radius 0.8.\n\n")
+               "statistics over t ≥ 5 of a run to t = 8 (dt = 0.002, spectral radius 0.8) "
+               "whose flag is kicked at t = 2.2 (`prm/turek-hron-fsi2.prm`). Errors: "
+               "amplitude and frequency relative to the reference.\n\n")
     md += "Total time of this benchmark: %.0f s.\n" % (time.time() - t0)
     try:
         import matplotlib

@@ -49,19 +49,17 @@ namespace valvefsi
     rhs.reinit(owned, comm);
     increment.reinit(owned, comm);
 
-    const auto                              &fe = dof_handler.get_fe();
-    const unsigned int                       k  = fe.degree;
-    dealii::QGauss<dim>                      quadrature(k + 1);
-    dealii::FEValues<dim>                    fe_values(mapping,
-                                    fe,
-                                    quadrature,
-                                    dealii::update_gradients |
-                                      dealii::update_JxW_values);
-    const dealii::FEValuesExtractors::Vector displacement(0);
+    hanging_constraints     = &hanging;
+    homogeneous_constraints = &homogeneous;
 
-    // J0: the mean Jacobian determinant (the scale of s(x) is arbitrary;
-    // this keeps the matrix entries of order one).
-    double sum_j = 0, count = 0;
+    // J0: the mean Jacobian determinant of the undeformed cells (the scale
+    // of s(x) is arbitrary; this keeps the matrix entries of order one).
+    const dealii::QGauss<dim> quadrature(dof_handler.get_fe().degree + 1);
+    dealii::FEValues<dim>     fe_values(mapping,
+                                    dof_handler.get_fe(),
+                                    quadrature,
+                                    dealii::update_JxW_values);
+    double                    sum_j = 0, count = 0;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -72,9 +70,39 @@ namespace valvefsi
               count += 1;
             }
         }
-    sum_j           = dealii::Utilities::MPI::sum(sum_j, comm);
-    count           = dealii::Utilities::MPI::sum(count, comm);
-    const double j0 = sum_j / std::max(count, 1.0);
+    sum_j = dealii::Utilities::MPI::sum(sum_j, comm);
+    count = dealii::Utilities::MPI::sum(count, comm);
+    j0    = sum_j / std::max(count, 1.0);
+    setup_time += timer.wall_time();
+    assemble(mapping, mapping);
+  }
+
+
+
+  template <int dim>
+  void
+  ElasticMeshSolver<dim>::assemble(const dealii::Mapping<dim> &configuration,
+                                   const dealii::Mapping<dim> &stiffening)
+  {
+    dealii::Timer timer;
+    full_matrix                       = 0;
+    matrix                            = 0;
+    const auto           &hanging     = *hanging_constraints;
+    const auto           &homogeneous = *homogeneous_constraints;
+    const auto           &fe          = dof_handler.get_fe();
+    const unsigned int    k           = fe.degree;
+    dealii::QGauss<dim>   quadrature(k + 1);
+    dealii::FEValues<dim> fe_values(configuration,
+                                    fe,
+                                    quadrature,
+                                    dealii::update_gradients |
+                                      dealii::update_JxW_values);
+    dealii::FEValues<dim> stiffening_values(stiffening,
+                                            fe,
+                                            quadrature,
+                                            dealii::update_JxW_values);
+    const bool            same = &stiffening == &configuration;
+    const dealii::FEValuesExtractors::Vector displacement(0);
 
     const double nu     = params.poisson_ratio;
     const double mu     = 1.0;
@@ -90,10 +118,14 @@ namespace valvefsi
       if (cell->is_locally_owned())
         {
           fe_values.reinit(cell);
+          if (!same)
+            stiffening_values.reinit(cell);
           local = 0;
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
-              const double j = fe_values.JxW(q) / quadrature.weight(q);
+              const double j =
+                (same ? fe_values.JxW(q) : stiffening_values.JxW(q)) /
+                quadrature.weight(q);
               const double s =
                 std::pow(j0 / j, params.stiffening_exponent) * fe_values.JxW(q);
               for (unsigned int i = 0; i < n; ++i)
@@ -137,15 +169,21 @@ namespace valvefsi
   template <int dim>
   unsigned int
   ElasticMeshSolver<dim>::solve(
-    const dealii::AffineConstraints<double> &constraints,
-    const dealii::AffineConstraints<double> &homogeneous,
-    dealii::TrilinosWrappers::MPI::Vector   &x)
+    const dealii::AffineConstraints<double>     &constraints,
+    const dealii::AffineConstraints<double>     &homogeneous,
+    dealii::TrilinosWrappers::MPI::Vector       &x,
+    const dealii::TrilinosWrappers::MPI::Vector *base)
   {
     dealii::Timer timer;
-    // x = boundary data (zero elsewhere), then solve K0 dx = -K x on the
-    // unconstrained DoFs.
-    x = 0;
+    // x = the change of the boundary data from the base (zero elsewhere),
+    // then solve K0 dx = -K x on the unconstrained DoFs; x += base.
+    if (base != nullptr)
+      x = *base;
+    else
+      x = 0;
     constraints.distribute(x);
+    if (base != nullptr)
+      x -= *base;
     full_matrix.vmult(rhs, x);
     rhs *= -1.0;
     for (const auto i : rhs.locally_owned_elements())
@@ -177,6 +215,8 @@ namespace valvefsi
         homogeneous.set_zero(increment);
         x += increment;
       }
+    if (base != nullptr)
+      x += *base;
     constraints.distribute(x);
     solve_time += timer.wall_time();
     return its;

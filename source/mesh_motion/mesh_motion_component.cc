@@ -50,6 +50,28 @@ namespace valvefsi
       "chi of the Jacobian-based stiffening (J0/J)^chi of the elastic "
       "problem (Johnson & Tezduyar 1994): small cells become stiffer and "
       "deform less. 0: none.");
+    prm.declare_entry(
+      "Formulation",
+      "total",
+      Selection("total|incremental"),
+      "'total': the elastic problem is posed once on the undeformed mesh "
+      "and the displacement is a function of the boundary position; "
+      "'incremental': each step solves for the increment on the mesh at the "
+      "start of the step, with the stiffening of the cells as they are "
+      "then (compressed cells stiffen; for large motions such as a "
+      "swinging flag whose corners would otherwise crush their cells; one "
+      "assembly and preconditioner per step). The motion is then "
+      "path-dependent and drifts over the periods of a periodic motion.");
+    prm.declare_entry(
+      "Stiffening Jacobian",
+      "undeformed",
+      Selection("undeformed|current"),
+      "J of the stiffening (J0/J)^chi of the total formulation: of the "
+      "undeformed cells (the matrix is assembled once) or of the cells at "
+      "the start of each step (reassembled every step): cells stiffen as "
+      "they are compressed while the displacement stays the solution of an "
+      "elastic problem on the undeformed mesh (periodic for a periodic "
+      "motion). The incremental formulation always takes the current J.");
     prm.declare_entry("Poisson ratio",
                       "0.3",
                       Double(-0.99, 0.49),
@@ -111,9 +133,12 @@ namespace valvefsi
     degree                      = prm.get_integer("Degree");
     elastic.stiffening_exponent = prm.get_double("Stiffening exponent");
     elastic.poisson_ratio       = prm.get_double("Poisson ratio");
-    elastic.tolerance           = prm.get_double("Solver tolerance");
-    minimum_jacobian_ratio      = prm.get_double("Minimum Jacobian ratio");
-    velocity_level              = prm.get("Mesh velocity level");
+    elastic.incremental         = prm.get("Formulation") == "incremental";
+    elastic.current_stiffening =
+      elastic.incremental || prm.get("Stiffening Jacobian") == "current";
+    elastic.tolerance      = prm.get_double("Solver tolerance");
+    minimum_jacobian_ratio = prm.get_double("Minimum Jacobian ratio");
+    velocity_level         = prm.get("Mesh velocity level");
     prm.enter_subsection("Boundary conditions");
     for (const auto &name : names.names())
       {
@@ -291,6 +316,9 @@ namespace valvefsi
     current_mapping =
       std::make_unique<dealii::MappingQCache<dim>>(moving_degree);
     step_mapping = std::make_unique<dealii::MappingQCache<dim>>(moving_degree);
+    if (params.elastic.current_stiffening)
+      base_mapping =
+        std::make_unique<dealii::MappingQCache<dim>>(moving_degree);
 
     hanging.clear();
     hanging.reinit(relevant);
@@ -303,7 +331,7 @@ namespace valvefsi
       make_homogeneous_constraints();
     for (auto *v : {&d_old, &d_new, &v_old, &v_new, &work})
       v->reinit(owned, comm);
-    for (auto *v : {&d_current, &v_current, &d_step, &v_step})
+    for (auto *v : {&d_current, &v_current, &d_step, &v_step, &d_base})
       v->reinit(owned, relevant, comm);
 
     if (!prescribed && wall == nullptr)
@@ -415,7 +443,21 @@ namespace valvefsi
       dealii::VectorTools::compute_no_normal_flux_constraints(
         dofs, 0, slide_ids, constraints, *reference);
     constraints.close();
-    return elastic->solve(constraints, homogeneous, d);
+    if (!params.elastic.current_stiffening)
+      return elastic->solve(constraints, homogeneous, d);
+    if (!base_assembled)
+      {
+        d_base = d_old;
+        initialize_mapping(*base_mapping, d_base);
+        if (params.elastic.incremental)
+          elastic->assemble(*base_mapping, *base_mapping);
+        else
+          elastic->assemble(*reference, *base_mapping);
+        base_assembled = true;
+      }
+    if (!params.elastic.incremental)
+      return elastic->solve(constraints, homogeneous, d);
+    return elastic->solve(constraints, homogeneous, d, &d_old);
   }
 
 
@@ -525,6 +567,8 @@ namespace valvefsi
       v_new = 0;
     d_old = d_new;
     v_old = v_new;
+    // (the initial data were solved on the undeformed mesh, where d_old = 0)
+    base_assembled = d_old.linfty_norm() == 0.0;
     update_geometry(nullptr);
     current_min_ratio = minimum_jacobian_ratio().first;
     check_input(current_min_ratio > params.minimum_jacobian_ratio,
@@ -632,8 +676,9 @@ namespace valvefsi
   void
   MeshMotionComponent<dim>::accept_step(const TimeStepInfo &)
   {
-    d_old = d_new;
-    v_old = v_new;
+    d_old          = d_new;
+    v_old          = v_new;
+    base_assembled = false;
   }
 
 

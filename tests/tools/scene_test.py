@@ -11,8 +11,9 @@ Each --relation is "COLUMN|EXPRESSION|TOLERANCE": at every row,
   |v - EXPRESSION| <= TOL * max |EXPRESSION|, the expression a Python
   expression of col("NAME") (other columns of the row) and t.
 Each --oscillation is "COLUMN|T0|MEAN|AMPLITUDE|FREQUENCY|TOL" for a
-  periodic signal after time T0: mean = (max + min)/2 and amplitude =
-  (max - min)/2 over the rows with t >= T0, frequency from the upward
+  periodic signal after time T0 (or in the window "T0:T1"): mean =
+  (max + min)/2 and amplitude = (max - min)/2 over the rows with t >= T0
+  (and t <= T1), frequency from the upward
   crossings of the mean (linearly interpolated, averaged over all full
   periods); |mean - MEAN| <= TOL |AMPLITUDE|, |amplitude - AMPLITUDE| <= TOL
   |AMPLITUDE|, |frequency - FREQUENCY| <= TOL FREQUENCY (TOL may be
@@ -148,9 +149,9 @@ def check_relation(rows, spec):
     return ok
 
 
-def oscillation(rows, column, t0):
+def oscillation(rows, column, t0, t1=float("inf")):
     data = [(float(r["time"]), float(r[column])) for r in rows
-            if float(r["time"]) >= t0]
+            if t0 <= float(r["time"]) <= t1]
     values = [v for _, v in data]
     mean = 0.5 * (max(values) + min(values))
     amplitude = 0.5 * (max(values) - min(values))
@@ -169,7 +170,8 @@ def check_oscillation(rows, spec):
     tols = [float(x) for x in tol.split(",")]
     if len(tols) == 1:
         tols = tols * 3
-    mean, amp, freq, periods = oscillation(rows, column, float(t0))
+    window = [float(x) for x in t0.split(":")]
+    mean, amp, freq, periods = oscillation(rows, column, *window)
     mean_ref, amp_ref, freq_ref = float(mean_ref), float(amp_ref), float(freq_ref)
     ok = True
     for name, v, ref, limit in (
@@ -178,7 +180,7 @@ def check_oscillation(rows, spec):
             ("frequency", freq, freq_ref, tols[2] * abs(freq_ref))):
         good = abs(v - ref) <= limit
         ok = ok and good
-        print("%-4s %-24s %-9s t>=%-8s value=%-14.8g reference=%-14.8g "
+        print("%-4s %-24s %-9s t=%-9s value=%-14.8g reference=%-14.8g "
               "error=%.3e (rel %.3e) tolerance=%.3e (%d periods)"
               % ("PASS" if good else "FAIL", column, name, t0, v, ref,
                  abs(v - ref), abs(v - ref) / abs(ref) if ref else float("inf"),

@@ -16,8 +16,15 @@ namespace valvefsi
   /// Parameters of ElasticMeshSolver (subsection Mesh motion).
   struct ElasticMeshParameters
   {
-    double       stiffening_exponent = 1.0;
-    double       poisson_ratio       = 0.3;
+    double stiffening_exponent = 1.0;
+    double poisson_ratio       = 0.3;
+    /// false: total (posed on the undeformed mesh); true: each step's
+    /// increment on the configuration at the start of the step, J of the
+    /// stiffening taken there (compressed cells stiffen).
+    bool incremental = false;
+    /// Total formulation: J of the stiffening of the cells at the start of
+    /// each step (reassembled every step) instead of the undeformed ones.
+    bool         current_stiffening = false;
     double       tolerance      = 1e-10; ///< relative to the initial residual
     unsigned int max_iterations = 1000;
   };
@@ -36,6 +43,14 @@ namespace valvefsi
    * problem is posed on the undeformed mesh (a total, linear formulation),
    * so its matrix is assembled and its AMG preconditioner built once; each
    * step is one CG solve with new boundary data.
+   *
+   * In the incremental formulation (Stein, Tezduyar & Benney 2003) the
+   * component calls assemble() with the
+   * configuration at the start of each step and solves for the increment of
+   * the displacement from there (solve() with a base): J is then the
+   * current cell's, so a cell that is being compressed stiffens and the
+   * deformation moves to cells that can take it. The motion is then
+   * path-dependent (not a function of the boundary position).
    */
   template <int dim>
   class ElasticMeshSolver
@@ -60,23 +75,39 @@ namespace valvefsi
           const dealii::AffineConstraints<double> &homogeneous);
 
     /**
+     * Assemble the matrices and rebuild the preconditioner on the
+     * configuration @p configuration, with the J of the stiffening taken on
+     * @p stiffening (setup() calls it with the undeformed mapping for both).
+     */
+    void
+    assemble(const dealii::Mapping<dim> &configuration,
+             const dealii::Mapping<dim> &stiffening);
+
+    /**
      * Solve with the constraints @p constraints (same lines as the
      * homogeneous ones, with the boundary data as inhomogeneities) into the
-     * owned vector @p displacement. Returns the CG iteration count.
+     * owned vector @p displacement. With @p base, the matrix is that of the
+     * configuration @p base (assemble()), the constraints hold the total
+     * displacement and the increment from @p base is solved for. Returns the
+     * CG iteration count.
      */
     unsigned int
-    solve(const dealii::AffineConstraints<double> &constraints,
-          const dealii::AffineConstraints<double> &homogeneous,
-          dealii::TrilinosWrappers::MPI::Vector   &displacement);
+    solve(const dealii::AffineConstraints<double>     &constraints,
+          const dealii::AffineConstraints<double>     &homogeneous,
+          dealii::TrilinosWrappers::MPI::Vector       &displacement,
+          const dealii::TrilinosWrappers::MPI::Vector *base = nullptr);
 
     double setup_time = 0;
     double solve_time = 0;
 
   private:
-    const dealii::DoFHandler<dim> &dof_handler;
-    const dealii::Mapping<dim>    &mapping;
-    const Parameters               params;
-    MPI_Comm                       comm;
+    const dealii::DoFHandler<dim>           &dof_handler;
+    const dealii::Mapping<dim>              &mapping;
+    const Parameters                         params;
+    MPI_Comm                                 comm;
+    double                                   j0                      = 1.0;
+    const dealii::AffineConstraints<double> *hanging_constraints     = nullptr;
+    const dealii::AffineConstraints<double> *homogeneous_constraints = nullptr;
 
     dealii::TrilinosWrappers::SparseMatrix    full_matrix;
     dealii::TrilinosWrappers::SparseMatrix    matrix;

@@ -186,6 +186,10 @@ namespace valvefsi
     std::unique_ptr<dealii::MappingQCache<dim>> reference;
     std::unique_ptr<dealii::MappingQCache<dim>> current_mapping;
     std::unique_ptr<dealii::MappingQCache<dim>> step_mapping;
+    /// Incremental formulation: the mapping at d_old, where the elastic
+    /// matrix of the step is assembled, and whether it is.
+    std::unique_ptr<dealii::MappingQCache<dim>> base_mapping;
+    bool                                        base_assembled = true;
 
     std::unique_ptr<Expression<dim>> prescribed;
     std::map<dealii::types::boundary_id, std::unique_ptr<Expression<dim>>>
@@ -203,7 +207,8 @@ namespace valvefsi
     // owned
     dealii::TrilinosWrappers::MPI::Vector d_old, d_new, v_old, v_new, work;
     // ghosted
-    dealii::TrilinosWrappers::MPI::Vector d_current, v_current, d_step, v_step;
+    dealii::TrilinosWrappers::MPI::Vector d_current, v_current, d_step, v_step,
+      d_base;
 
     unsigned long                     geometry_version  = 0;
     double                            current_min_ratio = 1;
