@@ -151,6 +151,15 @@ valvefsi_test(NAME mesh/stiffening-current LABEL quick COMMAND
   --set "Mesh motion/Stiffening Jacobian=current"
   --check "L2_u_error:0:1e-12:abs:max" --check "L2_p_error:0:1e-12:abs:max"
   --check "min_J:0.6:0.4:abs:min" --check "min_J:1:1e-10:abs" --check "time:2:1e-12")
+# The same with the J of the stiffening filtered over the steps (w = 0.5).
+valvefsi_test(NAME mesh/stiffening-current-relaxed LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/gcl-elastic-2d.prm --output-dir ${OUT}/stiffening-relaxed
+  --set "Scene/Constants=A=0.6" --set "Time/End time=2"
+  --set "Mesh motion/Stiffening Jacobian=current"
+  --set "Mesh motion/Stiffening relaxation=0.5"
+  --check "L2_u_error:0:1e-12:abs:max" --check "L2_p_error:0:1e-12:abs:max"
+  --check "min_J:0.6:0.4:abs:min" --check "min_J:1:1e-10:abs" --check "time:2:1e-12")
 valvefsi_test(NAME mesh/stiffening-incremental LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
   --prm ${TPRM}/gcl-elastic-2d.prm --output-dir ${OUT}/stiffening-incremental

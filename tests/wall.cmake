@@ -166,3 +166,13 @@ valvefsi_test(NAME fsi/turek-hron-fsi2-first-period LABEL quick COMMAND
   --set Output/Format=none --set "Time/End time=3.6"
   --oscillation "uy(A)|2.5:3.6|1.23e-3|80.6e-3|2.0|100,0.6,0.05"
   --oscillation "lift(cylinder+interface)|2.5:3.6|0.88|234.2|2.0|100,0.7,0.05")
+# Long: refinement 2 (22,320 DoFs) to t = 12, the limit cycle over t >= 9:
+# mean (relative to the amplitude), amplitude and frequency of u_y(A) and of
+# the lift within 5 % of the reference (issue requirement). About 55 min.
+valvefsi_test(NAME fsi/turek-hron-fsi2 LABEL long COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${PRM}/turek-hron-fsi2.prm --output-dir ${OUT}/fsi2
+  --set Output/Format=none --set "Geometry/Global refinement=2"
+  --set "Time/End time=12"
+  --oscillation "uy(A)|9|1.23e-3|80.6e-3|2.0|0.05"
+  --oscillation "lift(cylinder+interface)|9|0.88|234.2|2.0|0.05")

@@ -15,8 +15,10 @@ MPIEXEC = os.environ.get("VALVEFSI_MPIEXEC", "mpirun")
 WORK = os.environ.get("VALVEFSI_BENCH_DIR", os.path.join(ROOT, "output", "bench"))
 
 
-def run(prm, sets, outdir, np_=1):
-    """One run; returns (run.json dict, list of csv rows)."""
+def run(prm, sets, outdir, np_=1, allow_diverged=False):
+    """One run; returns (run.json dict, list of csv rows). With
+    allow_diverged, a run that stops as 'diverged' (run.json written) is
+    returned too; its info["status"] says so."""
     if os.path.isdir(outdir):
         shutil.rmtree(outdir)
     cmd = ([MPIEXEC, "-np", str(np_)] if np_ > 1 else []) + [EXE, "--output-dir", outdir]
@@ -25,7 +27,14 @@ def run(prm, sets, outdir, np_=1):
     cmd.append(prm)
     proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                           universal_newlines=True)
-    if proc.returncode != 0:
+    diverged = False
+    if proc.returncode != 0 and allow_diverged:
+        try:
+            diverged = json.load(open(os.path.join(outdir, "run.json"))).get(
+                "status") == "diverged"
+        except (OSError, ValueError):
+            diverged = False
+    if proc.returncode != 0 and not diverged:
         sys.stderr.write(proc.stdout)
         raise SystemExit("benchmark run failed: " + " ".join(cmd))
     info = json.load(open(os.path.join(outdir, "run.json")))

@@ -87,11 +87,18 @@ def main():
         rows = []
         for ref in ([0, 1, 2] if "--fsi2-fine" in sys.argv else [0, 1]):
             out = os.path.join(bc.WORK, "th-fsi2-%d" % ref)
-            info, csv_rows, walls = bc.run_median(
-                prm2, ["Geometry/Global refinement=%d" % ref], out, 1, repeats=1)
+            info, csv_rows = bc.run(prm2, ["Geometry/Global refinement=%d" % ref],
+                                    out + "-r0", 1, allow_diverged=True)
             a, s, m = costs(info)
             row = [ref, info["dofs"]["total"], info["steps"], "%.0f" % info["wall_time"]]
             worst = 0.0
+            if info.get("status") == "diverged":
+                t_end = float(csv_rows[-1]["time"]) if csv_rows else 0.0
+                row += ["stopped at t = %.3f: %s" % (t_end, info.get("message", "")[:160]),
+                        "—", "—", "—", "%.3f / %.3f / %.3f" % (a, s, m)]
+                rows.append(row)
+                print("FSI2 ref %d: diverged at t = %.3f" % (ref, t_end), flush=True)
+                continue
             for key, (mean_r, amp_r, f_r) in FSI2.items():
                 mean, amp, f, periods = oscillation(csv_rows, key, FSI2_T0)
                 ea, ef = abs(amp / amp_r - 1), abs(f / f_r - 1)

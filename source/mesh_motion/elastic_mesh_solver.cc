@@ -97,6 +97,11 @@ namespace valvefsi
                                     quadrature,
                                     dealii::update_gradients |
                                       dealii::update_JxW_values);
+    if (filtered_j.size() !=
+        dof_handler.get_triangulation().n_active_cells() * quadrature.size())
+      filtered_j.assign(dof_handler.get_triangulation().n_active_cells() *
+                          quadrature.size(),
+                        0.0);
     dealii::FEValues<dim> stiffening_values(stiffening,
                                             fe,
                                             quadrature,
@@ -123,9 +128,20 @@ namespace valvefsi
           local = 0;
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
-              const double j =
-                (same ? fe_values.JxW(q) : stiffening_values.JxW(q)) /
-                quadrature.weight(q);
+              double j = (same ? fe_values.JxW(q) : stiffening_values.JxW(q)) /
+                         quadrature.weight(q);
+              if (!same)
+                {
+                  // low-pass filter of the J of the stiffening over the
+                  // steps (relaxation 1: the J of this configuration)
+                  double &jf =
+                    filtered_j[cell->active_cell_index() * quadrature.size() +
+                               q];
+                  if (jf <= 0)
+                    jf = fe_values.JxW(q) / quadrature.weight(q);
+                  jf = (1.0 - params.relaxation) * jf + params.relaxation * j;
+                  j  = jf;
+                }
               const double s =
                 std::pow(j0 / j, params.stiffening_exponent) * fe_values.JxW(q);
               for (unsigned int i = 0; i < n; ++i)

@@ -72,6 +72,16 @@ namespace valvefsi
       "they are compressed while the displacement stays the solution of an "
       "elastic problem on the undeformed mesh (periodic for a periodic "
       "motion). The incremental formulation always takes the current J.");
+    prm.declare_entry(
+      "Stiffening relaxation",
+      "1",
+      Double(0.01, 1),
+      "With Stiffening Jacobian = current (total formulation): the J of "
+      "the stiffening is filtered over the steps, J_s <- (1 - w) J_s + w J "
+      "with this w; 1: the J at the start of the step. The lag of a "
+      "stiffness taken from the previous step can make a strongly "
+      "compressed cell alternate between stiff and soft from step to step "
+      "(seen at the corners of a swinging flag); w = 0.5 damps that.");
     prm.declare_entry("Poisson ratio",
                       "0.3",
                       Double(-0.99, 0.49),
@@ -134,6 +144,7 @@ namespace valvefsi
     elastic.stiffening_exponent = prm.get_double("Stiffening exponent");
     elastic.poisson_ratio       = prm.get_double("Poisson ratio");
     elastic.incremental         = prm.get("Formulation") == "incremental";
+    elastic.relaxation          = prm.get_double("Stiffening relaxation");
     elastic.current_stiffening =
       elastic.incremental || prm.get("Stiffening Jacobian") == "current";
     elastic.tolerance      = prm.get_double("Solver tolerance");

@@ -10,6 +10,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <memory>
+#include <vector>
 
 namespace valvefsi
 {
@@ -24,7 +25,10 @@ namespace valvefsi
     bool incremental = false;
     /// Total formulation: J of the stiffening of the cells at the start of
     /// each step (reassembled every step) instead of the undeformed ones.
-    bool         current_stiffening = false;
+    bool current_stiffening = false;
+    /// Weight of the newest configuration in the J of the stiffening
+    /// (current_stiffening): J_s <- (1 - w) J_s + w J, once per step.
+    double       relaxation     = 1.0;
     double       tolerance      = 1e-10; ///< relative to the initial residual
     unsigned int max_iterations = 1000;
   };
@@ -101,11 +105,12 @@ namespace valvefsi
     double solve_time = 0;
 
   private:
-    const dealii::DoFHandler<dim>           &dof_handler;
-    const dealii::Mapping<dim>              &mapping;
-    const Parameters                         params;
-    MPI_Comm                                 comm;
-    double                                   j0                      = 1.0;
+    const dealii::DoFHandler<dim> &dof_handler;
+    const dealii::Mapping<dim>    &mapping;
+    const Parameters               params;
+    MPI_Comm                       comm;
+    double                         j0 = 1.0;
+    std::vector<double>            filtered_j; ///< per active cell and point
     const dealii::AffineConstraints<double> *hanging_constraints     = nullptr;
     const dealii::AffineConstraints<double> *homogeneous_constraints = nullptr;
 
