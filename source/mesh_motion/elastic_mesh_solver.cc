@@ -97,16 +97,17 @@ namespace valvefsi
                                     quadrature,
                                     dealii::update_gradients |
                                       dealii::update_JxW_values);
-    if (filtered_j.size() !=
-        dof_handler.get_triangulation().n_active_cells() * quadrature.size())
+    const bool            same = &stiffening == &configuration;
+    if (!same &&
+        filtered_j.size() !=
+          dof_handler.get_triangulation().n_active_cells() * quadrature.size())
       filtered_j.assign(dof_handler.get_triangulation().n_active_cells() *
                           quadrature.size(),
                         0.0);
-    dealii::FEValues<dim> stiffening_values(stiffening,
+    dealii::FEValues<dim>                    stiffening_values(stiffening,
                                             fe,
                                             quadrature,
                                             dealii::update_JxW_values);
-    const bool            same = &stiffening == &configuration;
     const dealii::FEValuesExtractors::Vector displacement(0);
 
     const double nu     = params.poisson_ratio;

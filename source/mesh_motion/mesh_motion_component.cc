@@ -454,21 +454,19 @@ namespace valvefsi
       dealii::VectorTools::compute_no_normal_flux_constraints(
         dofs, 0, slide_ids, constraints, *reference);
     constraints.close();
-    if (!params.elastic.current_stiffening)
-      return elastic->solve(constraints, homogeneous, d);
-    if (!base_assembled)
+    if (params.elastic.current_stiffening && !base_assembled)
       {
         d_base = d_old;
         initialize_mapping(*base_mapping, d_base);
-        if (params.elastic.incremental)
-          elastic->assemble(*base_mapping, *base_mapping);
-        else
-          elastic->assemble(*reference, *base_mapping);
+        elastic->assemble(params.elastic.incremental ? *base_mapping :
+                                                       *reference,
+                          *base_mapping);
         base_assembled = true;
       }
-    if (!params.elastic.incremental)
-      return elastic->solve(constraints, homogeneous, d);
-    return elastic->solve(constraints, homogeneous, d, &d_old);
+    return elastic->solve(constraints,
+                          homogeneous,
+                          d,
+                          params.elastic.incremental ? &d_old : nullptr);
   }
 
 
