@@ -128,6 +128,20 @@ valvefsi_test(NAME fsi/turek-hron-fsi1-fine LABEL long COMMAND
   --check "ux(A):0.0227e-3:0.02" --check "uy(A):0.8209e-3:0.02"
   --check "drag(cylinder+interface):14.295:0.02"
   --check "lift(cylinder+interface):0.7638:0.02")
+# Only the flag's cells refined once more: every fluid-wall interface face is
+# a hanging face (coarse fluid, fine wall). The wall's motion must reach the
+# masters on the fluid side (mesh motion, displacement at A) and the reaction
+# force must be summed at them: the same values as on the unrefined mesh
+# (measured 5.8 %, 2.2 %, 2.1 %, 2.4 %; before, the force lost 17 % / 52 %).
+valvefsi_test(NAME fsi/turek-hron-fsi1-hanging-nodes LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${PRM}/turek-hron-fsi1.prm --output-dir ${OUT}/fsi1-hanging
+  --set Output/Format=none
+  --set "Geometry/Local refinement/Region=(x<0.6)*(x>0.26)*(y>0.19)*(y<0.21)"
+  --set "Geometry/Local refinement/Region steps=1"
+  --check "ux(A):0.0227e-3:0.07" --check "uy(A):0.8209e-3:0.025"
+  --check "drag(cylinder+interface):14.295:0.025"
+  --check "lift(cylinder+interface):0.7638:0.035")
 valvefsi_test(NAME fsi/turek-hron-fsi1-np2 LABEL quick NP 2 COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/turek-hron-fsi1.prm

@@ -87,7 +87,14 @@ namespace valvefsi
               auto &v = wall->is_wall_cell(cell->material_id()) ? touched_wall :
                                                                   touched_fluid;
               for (const auto i : local)
-                v[i] += 1.0;
+                {
+                  v[i] += 1.0;
+                  // the masters of a wall cell's hanging unknowns carry the
+                  // wall's motion too (a coarser fluid neighbour's face)
+                  if (&v == &touched_wall && hanging.is_constrained(i))
+                    for (const auto &e : *hanging.get_constraint_entries(i))
+                      v[e.first] += 1.0;
+                }
             }
         touched_fluid.compress(dealii::VectorOperation::add);
         touched_wall.compress(dealii::VectorOperation::add);
@@ -670,6 +677,7 @@ namespace valvefsi
           wall_d_new.begin()[l] = 0;
         for (const auto l : non_wall_local)
           wall_d_new.begin()[l] = 0;
+        hanging.distribute(wall_d_new);
         work.equ(1.0 - s.alpha_f, wall_d_old);
         work.add(s.alpha_f, wall_d_new);
         wall_d_step = work;

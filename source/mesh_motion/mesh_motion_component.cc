@@ -397,6 +397,28 @@ namespace valvefsi
                       fluid_local[fluid_fe.component_to_system_index(
                         ci.first, ci.second)]);
                   }
+              // A coarser fluid neighbour: the DoFs of its face constrain the
+              // wall cell's hanging ones, so they follow the wall as well.
+              for (const auto f : cell->face_indices())
+                if (!cell->at_boundary(f) && cell->neighbor_is_coarser(f))
+                  {
+                    const auto         neighbor = cell->neighbor(f);
+                    const unsigned int nf =
+                      cell->neighbor_of_coarser_neighbor(f).first;
+                    const auto fluid_neighbor = fluid_cell->neighbor(f);
+                    neighbor->get_dof_indices(mesh_local);
+                    fluid_neighbor->get_dof_indices(fluid_local);
+                    for (unsigned int i = 0; i < mesh_local.size(); ++i)
+                      if (fe->has_support_on_face(i, nf) &&
+                          seen.insert(mesh_local[i]).second)
+                        {
+                          const auto ci = fe->system_to_component_index(i);
+                          wall_dofs.emplace_back(
+                            mesh_local[i],
+                            fluid_local[fluid_fe.component_to_system_index(
+                              ci.first, ci.second)]);
+                        }
+                  }
             }
       }
 

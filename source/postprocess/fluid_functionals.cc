@@ -336,9 +336,9 @@ namespace valvefsi
           for (const auto &cell : dof_handler.active_cell_iterators())
             if (!cell->is_artificial() && !is_wall(cell))
               for (const auto f : cell->face_indices())
-                if (!cell->face(f)->at_boundary() &&
-                    !cell->neighbor(f)->is_artificial() &&
-                    is_wall(cell->neighbor(f)))
+                // (the neighbour may be refined, i.e. not active: its
+                // material id is that of its children)
+                if (!cell->face(f)->at_boundary() && is_wall(cell->neighbor(f)))
                   {
                     cell->face(f)->get_dof_indices(face_dofs);
                     for (unsigned int k = 0; k < face_dofs.size(); ++k)
@@ -364,6 +364,18 @@ namespace valvefsi
                         boundary_dofs[face_dofs[k]] = c;
                     }
                 }
+        // A hanging unknown on the group carries no residual of its own: its
+        // masters (on the same coarse face) do.
+        const auto &hanging_constraints = solver.hanging_node_constraints();
+        {
+          std::map<dealii::types::global_dof_index, unsigned int> masters;
+          for (const auto &d : boundary_dofs)
+            if (const auto *entries =
+                  hanging_constraints.get_constraint_entries(d.first))
+              for (const auto &e : *entries)
+                masters[e.first] = d.second;
+          boundary_dofs.insert(masters.begin(), masters.end());
+        }
         g.dofs.clear();
         for (const auto &d : boundary_dofs)
           if (owned.is_element(d.first))
