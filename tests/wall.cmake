@@ -142,6 +142,13 @@ valvefsi_test(NAME fsi/turek-hron-fsi1-hanging-nodes LABEL quick COMMAND
   --check "ux(A):0.0227e-3:0.07" --check "uy(A):0.8209e-3:0.025"
   --check "drag(cylinder+interface):14.295:0.025"
   --check "lift(cylinder+interface):0.7638:0.035")
+valvefsi_test(NAME fsi/turek-hron-fsi1-hanging-nodes-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/turek-hron-fsi1.prm
+  --set Output/Format=none --set "Time/End time=1"
+  --set "Geometry/Local refinement/Region=(x<0.6)*(x>0.26)*(y>0.19)*(y<0.21)"
+  --set "Geometry/Local refinement/Region steps=1"
+  --output-dir ${OUT}/fsi1-hanging-np2 --b-np 2 --all 1e-6 --floor 1e-6)
 valvefsi_test(NAME fsi/turek-hron-fsi1-np2 LABEL quick NP 2 COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/turek-hron-fsi1.prm

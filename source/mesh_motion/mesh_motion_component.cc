@@ -400,7 +400,8 @@ namespace valvefsi
               // A coarser fluid neighbour: the DoFs of its face constrain the
               // wall cell's hanging ones, so they follow the wall as well.
               for (const auto f : cell->face_indices())
-                if (!cell->at_boundary(f) && cell->neighbor_is_coarser(f))
+                if (!cell->at_boundary(f) && cell->neighbor_is_coarser(f) &&
+                    !cell->neighbor(f)->is_artificial())
                   {
                     const auto         neighbor = cell->neighbor(f);
                     const unsigned int nf =
