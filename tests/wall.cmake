@@ -177,7 +177,8 @@ valvefsi_test(NAME fsi/fixed-region-artery LABEL quick COMMAND
 # +- 80.6e-3 [2.0], lift = 0.88 +- 234.2 [2.0]). The scene kicks the flag
 # (body force 10 for 2.2 < t < 2.3) so the oscillation starts at half its
 # final amplitude instead of growing out of the wake for 15 s.
-# Quick: refinement 1, the first period after the kick (2.5 <= t <= 3.6):
+# Quick: refinement 1 without the scene's band (5,800 DoFs), the first
+# period after the kick (2.5 <= t <= 3.6):
 # the frequency of u_y(A) and of the lift within 5 % of 2.0 (measured 1.998
 # and 1.968); the flag swings at least 40 % / 30 % of the reference amplitude
 # (measured 0.0445, 91.3: the oscillation is still growing).
@@ -185,15 +186,16 @@ valvefsi_test(NAME fsi/turek-hron-fsi2-first-period LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
   --prm ${PRM}/turek-hron-fsi2.prm --output-dir ${OUT}/fsi2-first-period
   --set Output/Format=none --set "Time/End time=3.6"
+  --set "Geometry/Local refinement/Region steps=0"
   --oscillation "uy(A)|2.5:3.6|1.23e-3|80.6e-3|2.0|100,0.6,0.05"
   --oscillation "lift(cylinder+interface)|2.5:3.6|0.88|234.2|2.0|100,0.7,0.05")
-# Long: refinement 2 (22,320 DoFs) to t = 12, the limit cycle over t >= 9:
-# mean (relative to the amplitude), amplitude and frequency of u_y(A) and of
-# the lift within 5 % of the reference (issue requirement). About 55 min.
+# Long: the scene's mesh on refinement 2 (with its band) to t = 8, the limit
+# cycle over t >= 5: mean (relative to the amplitude), amplitude and
+# frequency of u_y(A) and of the lift within 5 % of the reference (issue
+# requirement). About 80 min.
 valvefsi_test(NAME fsi/turek-hron-fsi2 LABEL long COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
   --prm ${PRM}/turek-hron-fsi2.prm --output-dir ${OUT}/fsi2
   --set Output/Format=none --set "Geometry/Global refinement=2"
-  --set "Time/End time=12"
-  --oscillation "uy(A)|9|1.23e-3|80.6e-3|2.0|0.05"
-  --oscillation "lift(cylinder+interface)|9|0.88|234.2|2.0|0.05")
+  --oscillation "uy(A)|5|1.23e-3|80.6e-3|2.0|0.05"
+  --oscillation "lift(cylinder+interface)|5|0.88|234.2|2.0|0.05")
