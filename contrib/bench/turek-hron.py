@@ -183,7 +183,9 @@ def main():
                         "assembly / solve / mesh [s/step]"], rows)
         md += ("\nReference: u_y(A) = 1.23e-3 ± 80.6e-3 [2.0], lift = 0.88 ± 234.2 [2.0]; "
                "statistics over t ≥ 5 of a run to t = 8 (dt = 0.002, spectral radius 0.8) "
-               "whose flag is kicked at t = 2.2 (`prm/turek-hron-fsi2.prm`). Errors: "
+               "whose flag is kicked at t = 2.2 (`prm/turek-hron-fsi2.prm`), global "
+               "refinement only: the scene's band is switched off here "
+               "(`turek-hron-band.md` has it). Errors: "
                "amplitude and frequency relative to the reference.\n\n")
     md += "Total time of this benchmark: %.0f s.\n" % (time.time() - t0)
     try:
