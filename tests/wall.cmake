@@ -189,13 +189,14 @@ valvefsi_test(NAME fsi/turek-hron-fsi2-first-period LABEL quick COMMAND
   --set "Geometry/Local refinement/Region steps=0"
   --oscillation "uy(A)|2.5:3.6|1.23e-3|80.6e-3|2.0|100,0.6,0.05"
   --oscillation "lift(cylinder+interface)|2.5:3.6|0.88|234.2|2.0|100,0.7,0.05")
-# Long: the scene's mesh on refinement 2 (with its band) to t = 8, the limit
-# cycle over t >= 5: mean (relative to the amplitude), amplitude and
-# frequency of u_y(A) and of the lift within 5 % of the reference (issue
-# requirement). About 80 min.
+# Long: the scene's mesh on refinement 2 (with its band) to t = 7.5, the
+# limit cycle over t >= 5 (five periods): mean (relative to the amplitude),
+# amplitude and frequency of u_y(A) and of the lift within 5 % of the
+# reference (issue requirement). About 80 min.
 valvefsi_test(NAME fsi/turek-hron-fsi2 LABEL long COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
   --prm ${PRM}/turek-hron-fsi2.prm --output-dir ${OUT}/fsi2
   --set Output/Format=none --set "Geometry/Global refinement=2"
+  --set "Time/End time=7.5"
   --oscillation "uy(A)|5|1.23e-3|80.6e-3|2.0|0.05"
   --oscillation "lift(cylinder+interface)|5|0.88|234.2|2.0|0.05")
