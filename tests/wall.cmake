@@ -189,6 +189,15 @@ valvefsi_test(NAME fsi/turek-hron-fsi2-first-period LABEL quick COMMAND
   --set "Geometry/Local refinement/Region steps=0"
   --oscillation "uy(A)|2.5:3.6|1.23e-3|80.6e-3|2.0|100,0.6,0.05"
   --oscillation "lift(cylinder+interface)|2.5:3.6|0.88|234.2|2.0|100,0.7,0.05")
+# The scene's band mesh (hanging faces in the fluid, current-cell stiffening)
+# through the kick on refinement 0: np = 2 against np = 1 (measured: the
+# same to 3e-11 relative at t = 2.6).
+valvefsi_test(NAME fsi/turek-hron-fsi2-band-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/turek-hron-fsi2.prm
+  --set Output/Format=none --set "Time/End time=2.6"
+  --set "Geometry/Global refinement=0"
+  --output-dir ${OUT}/fsi2-band-np2 --b-np 2 --all 1e-6 --floor 1e-6)
 # Long: the scene's mesh on refinement 2 (with its band) to t = 7.5, the
 # limit cycle over t >= 5 (five periods): mean (relative to the amplitude),
 # amplitude and frequency of u_y(A) and of the lift within 5 % of the
