@@ -199,9 +199,11 @@ valvefsi_test(NAME fsi/turek-hron-fsi2-band-np2 LABEL quick NP 2 COMMAND
   --set "Geometry/Global refinement=0"
   --output-dir ${OUT}/fsi2-band-np2 --b-np 2 --all 1e-6 --floor 1e-6)
 # Long: the scene's mesh on refinement 2 (with its band) to t = 7.5, the
-# limit cycle over t >= 5 (five periods): mean (relative to the amplitude),
+# limit cycle over t >= 5 (four periods): mean (relative to the amplitude),
 # amplitude and frequency of u_y(A) and of the lift within 5 % of the
-# reference (issue requirement). About 80 min.
+# reference (issue requirement). About 2 h. Measured: u_y(A) 1.24e-3 +-
+# 75.4e-3 [1.936], lift 4.5 +- 211.3 [1.936]: the amplitudes are 6.4 % and
+# 9.8 % low, so this test fails (doc/design.md section 4).
 valvefsi_test(NAME fsi/turek-hron-fsi2 LABEL long COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
   --prm ${PRM}/turek-hron-fsi2.prm --output-dir ${OUT}/fsi2
