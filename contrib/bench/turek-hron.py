@@ -157,24 +157,11 @@ def main():
             out = os.path.join(bc.WORK, "th-fsi2-%d" % ref)
             info, csv_rows = bc.run(prm2, ["Geometry/Global refinement=%d" % ref] + NO_BAND,
                                     out + "-r0", 1, allow_diverged=True)
-            a, s, m = costs(info)
-            row = [ref, info["dofs"]["total"], info["steps"], "%.0f" % info["wall_time"]]
-            worst = 0.0
-            if info.get("status") == "diverged":
-                t_end = float(csv_rows[-1]["time"]) if csv_rows else 0.0
-                row += ["stopped at t = %.3f: %s" % (t_end, info.get("message", "")[:160]),
-                        "—", "—", "—", "%.3f / %.3f / %.3f" % (a, s, m)]
-                rows.append(row)
-                print("FSI2 ref %d: diverged at t = %.3f" % (ref, t_end), flush=True)
-                continue
-            for key, (mean_r, amp_r, f_r) in FSI2.items():
-                mean, amp, f, periods = oscillation(csv_rows, key, FSI2_T0)
-                ea, ef = abs(amp / amp_r - 1), abs(f / f_r - 1)
-                worst = max(worst, ea, ef)
-                row.append("%.4g ± %.4g [%.3f]" % (mean, amp, f))
-                row.append("%.1f %% / %.1f %%" % (100 * ea, 100 * ef))
-            row.append("%.3f / %.3f / %.3f" % (a, s, m))
+            row, worst = fsi2_row(ref, info, csv_rows)
             rows.append(row)
+            if worst is None:
+                print("FSI2 ref %d: diverged" % ref, flush=True)
+                continue
             plot2.append((info["wall_time"], worst))
             print("FSI2 ref %d: %.0f s" % (ref, info["wall_time"]), flush=True)
         md += "## FSI2 (periodic)\n\n"

@@ -84,14 +84,14 @@ namespace valvefsi
           if (cell->is_locally_owned())
             {
               cell->get_dof_indices(local);
-              auto &v = wall->is_wall_cell(cell->material_id()) ? touched_wall :
-                                                                  touched_fluid;
+              const bool is_wall = wall->is_wall_cell(cell->material_id());
+              auto      &v       = is_wall ? touched_wall : touched_fluid;
               for (const auto i : local)
                 {
                   v[i] += 1.0;
                   // the masters of a wall cell's hanging unknowns carry the
                   // wall's motion too (a coarser fluid neighbour's face)
-                  if (&v == &touched_wall && hanging.is_constrained(i))
+                  if (is_wall && hanging.is_constrained(i))
                     for (const auto &e : *hanging.get_constraint_entries(i))
                       v[e.first] += 1.0;
                 }

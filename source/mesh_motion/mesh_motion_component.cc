@@ -381,6 +381,17 @@ namespace valvefsi
           fluid_local(fluid_fe.n_dofs_per_cell());
         std::set<dealii::types::global_dof_index> seen;
         wall_dofs.clear();
+        // local DoF i of the cells in mesh_local / fluid_local, once
+        const auto pair = [&](const unsigned int i) {
+          if (seen.insert(mesh_local[i]).second)
+            {
+              const auto ci = fe->system_to_component_index(i);
+              wall_dofs.emplace_back(
+                mesh_local[i],
+                fluid_local[fluid_fe.component_to_system_index(ci.first,
+                                                               ci.second)]);
+            }
+        };
         auto fluid_cell = fluid_dofs.begin_active();
         for (auto cell = dofs.begin_active(); cell != dofs.end();
              ++cell, ++fluid_cell)
@@ -389,14 +400,7 @@ namespace valvefsi
               cell->get_dof_indices(mesh_local);
               fluid_cell->get_dof_indices(fluid_local);
               for (unsigned int i = 0; i < mesh_local.size(); ++i)
-                if (seen.insert(mesh_local[i]).second)
-                  {
-                    const auto ci = fe->system_to_component_index(i);
-                    wall_dofs.emplace_back(
-                      mesh_local[i],
-                      fluid_local[fluid_fe.component_to_system_index(
-                        ci.first, ci.second)]);
-                  }
+                pair(i);
               // A coarser fluid neighbour: the DoFs of its face constrain the
               // wall cell's hanging ones, so they follow the wall as well.
               for (const auto f : cell->face_indices())
@@ -410,15 +414,8 @@ namespace valvefsi
                     neighbor->get_dof_indices(mesh_local);
                     fluid_neighbor->get_dof_indices(fluid_local);
                     for (unsigned int i = 0; i < mesh_local.size(); ++i)
-                      if (fe->has_support_on_face(i, nf) &&
-                          seen.insert(mesh_local[i]).second)
-                        {
-                          const auto ci = fe->system_to_component_index(i);
-                          wall_dofs.emplace_back(
-                            mesh_local[i],
-                            fluid_local[fluid_fe.component_to_system_index(
-                              ci.first, ci.second)]);
-                        }
+                      if (fe->has_support_on_face(i, nf))
+                        pair(i);
                   }
             }
       }

@@ -366,12 +366,11 @@ namespace valvefsi
                 }
         // A hanging unknown on the group carries no residual of its own: its
         // masters (on the same coarse face) do.
-        const auto &hanging_constraints = solver.hanging_node_constraints();
+        const auto &hanging = solver.hanging_node_constraints();
         {
           std::map<dealii::types::global_dof_index, unsigned int> masters;
           for (const auto &d : boundary_dofs)
-            if (const auto *entries =
-                  hanging_constraints.get_constraint_entries(d.first))
+            if (const auto *entries = hanging.get_constraint_entries(d.first))
               for (const auto &e : *entries)
                 masters[e.first] = d.second;
           boundary_dofs.insert(masters.begin(), masters.end());
@@ -384,8 +383,7 @@ namespace valvefsi
                              false);
         // A cell contributes to the reaction at a boundary DoF if it has
         // that DoF, or a hanging DoF constrained to it.
-        const auto &hanging = solver.hanging_node_constraints();
-        const auto  touches = [&](const dealii::types::global_dof_index d) {
+        const auto touches = [&](const dealii::types::global_dof_index d) {
           if (boundary_dofs.count(d))
             return true;
           if (const auto *entries = hanging.get_constraint_entries(d))
