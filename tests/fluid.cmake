@@ -15,6 +15,15 @@ valvefsi_test(NAME mms/kovasznay-2d-q2 LABEL quick COMMAND
   --output-dir ${OUT}/kovasznay-2d-q2
   --vary "Geometry/Global refinement" --values 3 4 5
   --order L2_u_error:2.8 --order H1_u_error:1.8 --order L2_p_error:1.8)
+# The continuity stabilization is consistent for any factor C_c of tau_C:
+# with tau_C eight times weaker the Q2 orders are the same.
+valvefsi_test(NAME mms/kovasznay-2d-q2-tau-c LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/convergence.py --exe ${EXE}
+  --prm ${TPRM}/kovasznay-2d.prm --set Fluid/Degree=2
+  --set Fluid/Stabilization/C_c=8
+  --output-dir ${OUT}/kovasznay-2d-q2-tau-c
+  --vary "Geometry/Global refinement" --values 3 4 5
+  --order L2_u_error:2.8 --order H1_u_error:1.8 --order L2_p_error:1.8)
 # Ethier-Steinman Beltrami flow at t = 0 with body force nu d^2 u.
 valvefsi_test(NAME mms/beltrami-3d-q1 LABEL quick NP 2 COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/convergence.py --exe ${EXE}

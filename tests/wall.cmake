@@ -198,6 +198,18 @@ valvefsi_test(NAME fsi/turek-hron-fsi2-band-np2 LABEL quick NP 2 COMMAND
   --set Output/Format=none --set "Time/End time=2.6"
   --set "Geometry/Global refinement=0"
   --output-dir ${OUT}/fsi2-band-np2 --b-np 2 --all 1e-6 --floor 1e-6)
+# The split stiffening (J0/J_ref)^chi_size (J_ref/J)^chi of Mesh motion/
+# Size exponent is the plain (J0/J)^chi for chi_size = chi: the FSI2 flag
+# on refinement 0 without the band to t = 1, the same to round-off.
+valvefsi_test(NAME mesh/size-exponent-identity LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --prm ${PRM}/turek-hron-fsi2.prm
+  --set Output/Format=none --set "Time/End time=1"
+  --set "Geometry/Global refinement=0"
+  --set "Geometry/Local refinement/Region steps=0"
+  --set "Mesh motion/Stiffening exponent=2"
+  --a-set "Mesh motion/Size exponent=-1" --b-set "Mesh motion/Size exponent=2"
+  --output-dir ${OUT}/size-exponent-identity --all 1e-9 --floor 1e-9)
 # Long: the scene's mesh on refinement 2 (with its band) to t = 7.5, the
 # limit cycle over t >= 5 (four periods): mean (relative to the amplitude),
 # amplitude and frequency of u_y(A) and of the lift within 5 % of the

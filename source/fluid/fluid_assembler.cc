@@ -358,7 +358,8 @@ namespace valvefsi
               element_metric<dim>(fe_values.inverse_jacobian(q));
             const double tau_m =
               compute_tau_m<dim>(adv, G, nu, Ct_over_dt2, C_I, s);
-            const double tau_c = 1.0 / (tau_m * dealii::trace(G));
+            const double tau_c =
+              1.0 / (params.stabilization.C_c * tau_m * dealii::trace(G));
 
             const Tensor<1, dim> r_m =
               rho * (udot + grad_u * adv - f) + grad_p - mu * visc;

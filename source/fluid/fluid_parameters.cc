@@ -16,6 +16,12 @@ namespace valvefsi
                       Double(0),
                       "Time-step constant of tau_M (Hsu et al. 2015: 4).");
     prm.declare_entry(
+      "C_c",
+      "1",
+      Double(1e-6),
+      "Factor of tau_C = (C_c tau_M tr G)^{-1} (Hsu et al. 2015 and Bazilevs "
+      "et al. 2007: 1); a larger C_c weakens the divergence penalty.");
+    prm.declare_entry(
       "C_I",
       "auto",
       Anything(),
@@ -54,6 +60,7 @@ namespace valvefsi
     const std::string section = "Fluid/Stabilization";
     prm.enter_subsection("Stabilization");
     C_t                  = prm.get_double("C_t");
+    C_c                  = prm.get_double("C_c");
     const std::string ci = prm.get("C_I");
     scaling              = prm.get("Scaling");
     cross_terms          = prm.get_bool("Cross terms");

@@ -75,8 +75,11 @@ namespace valvefsi
           "Region",
           "",
           Anything(),
-          "A muParser expression of x, y (, z); cells whose centre gives a "
-          "value > 0 are refined Region steps times. Empty: none.");
+          "A muParser expression of x, y (, z): in refinement cycle s = 0, "
+          "1, ..., Region steps - 1, the cells whose centre gives a value > s "
+          "are refined, so an indicator (0 or 1) refines its region once and "
+          "a sum of nested indicators refines the inner ones more often "
+          "(e.g. band + layer with Region steps = 2). Empty: none.");
         prm.declare_entry("Region steps",
                           "0",
                           Integer(0, 20),
@@ -263,7 +266,7 @@ namespace valvefsi
           {
             for (const auto &cell : tria.active_cell_iterators())
               if (cell->is_locally_owned() &&
-                  region.function().value(cell->center()) > 0)
+                  region.function().value(cell->center()) > s)
                 cell->set_refine_flag();
             tria.execute_coarsening_and_refinement();
           }

@@ -60,13 +60,19 @@ namespace valvefsi
                                     quadrature,
                                     dealii::update_JxW_values);
     double                    sum_j = 0, count = 0;
+    reference_j.assign(dof_handler.get_triangulation().n_active_cells() *
+                         quadrature.size(),
+                       0.0);
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           fe_values.reinit(cell);
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
-              sum_j += fe_values.JxW(q) / quadrature.weight(q);
+              const double j = fe_values.JxW(q) / quadrature.weight(q);
+              reference_j[cell->active_cell_index() * quadrature.size() + q] =
+                j;
+              sum_j += j;
               count += 1;
             }
         }
@@ -143,8 +149,18 @@ namespace valvefsi
                   jf = (1.0 - params.relaxation) * jf + params.relaxation * j;
                   j  = jf;
                 }
-              const double s =
-                std::pow(j0 / j, params.stiffening_exponent) * fe_values.JxW(q);
+              // (J0/J_ref)^chi_size (J_ref/J)^chi: the size and the
+              // compression of the cell (chi_size = chi: (J0/J)^chi)
+              double stiffness = std::pow(j0 / j, params.stiffening_exponent);
+              if (!same && params.size_exponent >= 0)
+                {
+                  const double j_ref =
+                    reference_j[cell->active_cell_index() * quadrature.size() +
+                                q];
+                  stiffness = std::pow(j0 / j_ref, params.size_exponent) *
+                              std::pow(j_ref / j, params.stiffening_exponent);
+                }
+              const double s = stiffness * fe_values.JxW(q);
               for (unsigned int i = 0; i < n; ++i)
                 {
                   eps[i] = fe_values[displacement].symmetric_gradient(i, q);

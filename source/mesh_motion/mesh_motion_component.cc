@@ -51,6 +51,17 @@ namespace valvefsi
       "problem (Johnson & Tezduyar 1994): small cells become stiffer and "
       "deform less. 0: none.");
     prm.declare_entry(
+      "Size exponent",
+      "-1",
+      Double(-1),
+      "With Stiffening Jacobian = current: the stiffening is split into "
+      "(J0/J_ref)^chi_size (J_ref/J)^chi, the size of the undeformed cell "
+      "and its compression, chi_size being this value and chi the "
+      "Stiffening exponent. A smaller chi_size lets large cells take less "
+      "of the motion when a mesh has a wide range of cell sizes (nested "
+      "local refinement) while compressed cells still stiffen. Negative: "
+      "chi_size = chi, i.e. (J0/J)^chi.");
+    prm.declare_entry(
       "Formulation",
       "total",
       Selection("total|incremental"),
@@ -142,6 +153,7 @@ namespace valvefsi
     displacement                = prm.get("Displacement");
     degree                      = prm.get_integer("Degree");
     elastic.stiffening_exponent = prm.get_double("Stiffening exponent");
+    elastic.size_exponent       = prm.get_double("Size exponent");
     elastic.poisson_ratio       = prm.get_double("Poisson ratio");
     elastic.incremental         = prm.get("Formulation") == "incremental";
     elastic.relaxation          = prm.get_double("Stiffening relaxation");

@@ -15,7 +15,7 @@ namespace valvefsi
    * Mech. 55, 2015, Eqs. (11)-(18)):
    *
    *   tau_M = s (C_t / dt^2 + (u - uhat) . G (u - uhat) + C_I nu^2 G:G)^{-1/2}
-   *   tau_C = (tau_M tr G)^{-1}
+   *   tau_C = (C_c tau_M tr G)^{-1}
    *   taubar = (u' . G u')^{-1/2}
    *
    * with the element metric G = (dxi/dx)^T (dxi/dx) of the map from the
@@ -29,6 +29,7 @@ namespace valvefsi
   {
     double      C_t             = 4.0;
     double      C_I             = 6.0;
+    double      C_c             = 1.0;
     bool        cross_terms     = true;
     bool        reynolds_stress = true;
     bool        tau_bar_term    = true;

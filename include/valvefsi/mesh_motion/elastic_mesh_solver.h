@@ -18,7 +18,11 @@ namespace valvefsi
   struct ElasticMeshParameters
   {
     double stiffening_exponent = 1.0;
-    double poisson_ratio       = 0.3;
+    /// With current_stiffening: exponent of the size part (J0/J_ref)
+    /// of the stiffening, the compression part (J_ref/J) keeping
+    /// stiffening_exponent; negative: equal to stiffening_exponent.
+    double size_exponent = -1.0;
+    double poisson_ratio = 0.3;
     /// false: total (posed on the undeformed mesh); true: each step's
     /// increment on the configuration at the start of the step, J of the
     /// stiffening taken there (compressed cells stiffen).
@@ -110,7 +114,8 @@ namespace valvefsi
     const Parameters               params;
     MPI_Comm                       comm;
     double                         j0 = 1.0;
-    std::vector<double>            filtered_j; ///< per active cell and point
+    std::vector<double>            filtered_j;  ///< per active cell and point
+    std::vector<double>            reference_j; ///< undeformed J, same layout
     const dealii::AffineConstraints<double> *hanging_constraints     = nullptr;
     const dealii::AffineConstraints<double> *homogeneous_constraints = nullptr;
 
