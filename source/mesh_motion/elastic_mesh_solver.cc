@@ -60,19 +60,13 @@ namespace valvefsi
                                     quadrature,
                                     dealii::update_JxW_values);
     double                    sum_j = 0, count = 0;
-    reference_j.assign(dof_handler.get_triangulation().n_active_cells() *
-                         quadrature.size(),
-                       0.0);
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           fe_values.reinit(cell);
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
-              const double j = fe_values.JxW(q) / quadrature.weight(q);
-              reference_j[cell->active_cell_index() * quadrature.size() + q] =
-                j;
-              sum_j += j;
+              sum_j += fe_values.JxW(q) / quadrature.weight(q);
               count += 1;
             }
         }
@@ -154,9 +148,10 @@ namespace valvefsi
               double stiffness = std::pow(j0 / j, params.stiffening_exponent);
               if (!same && params.size_exponent >= 0)
                 {
-                  const double j_ref =
-                    reference_j[cell->active_cell_index() * quadrature.size() +
-                                q];
+                  // the configuration of a split stiffening is the
+                  // undeformed mesh (total formulation)
+                  Assert(!params.incremental, dealii::ExcInternalError());
+                  const double j_ref = fe_values.JxW(q) / quadrature.weight(q);
                   stiffness = std::pow(j0 / j_ref, params.size_exponent) *
                               std::pow(j_ref / j, params.stiffening_exponent);
                 }

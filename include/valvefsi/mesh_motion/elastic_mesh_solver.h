@@ -114,8 +114,7 @@ namespace valvefsi
     const Parameters               params;
     MPI_Comm                       comm;
     double                         j0 = 1.0;
-    std::vector<double>            filtered_j;  ///< per active cell and point
-    std::vector<double>            reference_j; ///< undeformed J, same layout
+    std::vector<double>            filtered_j; ///< per active cell and point
     const dealii::AffineConstraints<double> *hanging_constraints     = nullptr;
     const dealii::AffineConstraints<double> *homogeneous_constraints = nullptr;
 
