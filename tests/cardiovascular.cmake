@@ -173,6 +173,34 @@ valvefsi_test(NAME mpi/stiffening-current-np2 LABEL quick NP 2 COMMAND
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${TPRM}/gcl-elastic-2d.prm
   --set "Scene/Constants=A=0.6" --set "Mesh motion/Stiffening Jacobian=current"
   --output-dir ${OUT}/stiffening-current-np2 --b-np 2 --all 1e-8 --floor 1e-6)
+# Distance-based stiffening (d_s / (d + d_s))^q (tests/prm/distance-
+# stiffening-2d.prm): the top of the unit square pushed down by 0.3 t, the
+# exact J/J_ref at the bottom is 1 + A t (1 + d_s)^q / G(1) = 1 - 0.55 t
+# for q = 1, d_s = 0.1 (uniform: 1 - 0.3 t); the Q2 solution is exact.
+valvefsi_test(NAME mesh/distance-stiffening LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/distance-stiffening-2d.prm --output-dir ${OUT}/distance-stiffening
+  --relation "min_J|1 - 0.55*t|1e-8"
+  --check "L2_u_error:0:1e-12:abs:max" --check "time:1:1e-12")
+# The default d_s, the mean size of the moving faces (1/8 on refinement 3):
+# 1 - 0.3 t 1.125 / 0.625 = 1 - 0.54 t.
+valvefsi_test(NAME mesh/distance-stiffening-default-scale LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/distance-stiffening-2d.prm --output-dir ${OUT}/distance-default
+  --set "Mesh motion/Distance scale=0"
+  --relation "min_J|1 - 0.54*t|1e-8")
+# 3D (tests/prm/distance-stiffening-3d.prm: the distance to the triangles
+# of the moving faces): the same 1D solution, mesh motion alone.
+valvefsi_test(NAME mesh/distance-stiffening-3d LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/distance-stiffening-3d.prm --output-dir ${OUT}/distance-3d
+  --relation "min_J|1 - 0.55*t|1e-8" --check "time:1:1e-12")
+# The moving faces gathered from both ranks: np = 2 against np = 1.
+valvefsi_test(NAME mpi/distance-stiffening-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${TPRM}/distance-stiffening-2d.prm
+  --set "Mesh motion/Distance scale=0"
+  --output-dir ${OUT}/distance-stiffening-np2 --b-np 2 --all 1e-8 --floor 1e-6)
 
 # --- LV pressure inflow and resistance outflow (Hsu et al. 2015 setup) -----
 # The mean inflow pressure follows the LV table in mmHg x 1333.22 (0.2 %;

@@ -31,6 +31,25 @@ namespace valvefsi
 
   template <int dim>
   void
+  ElasticMeshSolver<dim>::set_boundary_distance(
+    const BoundaryDistance<dim> &distance)
+  {
+    boundary_distance = &distance;
+  }
+
+
+
+  template <int dim>
+  double
+  ElasticMeshSolver<dim>::distance_scale() const
+  {
+    return used_distance_scale;
+  }
+
+
+
+  template <int dim>
+  void
   ElasticMeshSolver<dim>::setup(
     const dealii::IndexSet                  &owned,
     const dealii::IndexSet                  &relevant,
@@ -73,6 +92,40 @@ namespace valvefsi
     sum_j = dealii::Utilities::MPI::sum(sum_j, comm);
     count = dealii::Utilities::MPI::sum(count, comm);
     j0    = sum_j / std::max(count, 1.0);
+
+    // The distance factor of every undeformed quadrature point (the total
+    // formulation assembles on the undeformed mesh; the incremental one
+    // keeps the factors of the undeformed points as well).
+    distance_factor.clear();
+    if (params.distance_exponent > 0)
+      {
+        Assert(boundary_distance != nullptr, dealii::ExcInternalError());
+        used_distance_scale = params.distance_scale > 0 ?
+                                params.distance_scale :
+                                boundary_distance->mean_face_size();
+        distance_factor.assign(
+          dof_handler.get_triangulation().n_active_cells() * quadrature.size(),
+          1.0);
+        dealii::FEValues<dim> points(mapping,
+                                     dof_handler.get_fe(),
+                                     quadrature,
+                                     dealii::update_quadrature_points);
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              points.reinit(cell);
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                {
+                  const double d =
+                    boundary_distance->distance(points.quadrature_point(q));
+                  distance_factor[cell->active_cell_index() *
+                                    quadrature.size() +
+                                  q] =
+                    std::pow(used_distance_scale / (d + used_distance_scale),
+                             params.distance_exponent);
+                }
+            }
+      }
     setup_time += timer.wall_time();
     assemble(mapping, mapping);
   }
@@ -155,6 +208,10 @@ namespace valvefsi
                   stiffness = std::pow(j0 / j_ref, params.size_exponent) *
                               std::pow(j_ref / j, params.stiffening_exponent);
                 }
+              if (!distance_factor.empty())
+                stiffness *= distance_factor[cell->active_cell_index() *
+                                               quadrature.size() +
+                                             q];
               const double s = stiffness * fe_values.JxW(q);
               for (unsigned int i = 0; i < n; ++i)
                 {

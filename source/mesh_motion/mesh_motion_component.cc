@@ -62,6 +62,26 @@ namespace valvefsi
       "local refinement) while compressed cells still stiffen. Negative: "
       "chi_size = chi, i.e. (J0/J)^chi.");
     prm.declare_entry(
+      "Distance exponent",
+      "0",
+      Double(0),
+      "q of the distance-based stiffening (d_s / (d + d_s))^q, d the "
+      "distance of the undeformed point to the moving boundary (the faces "
+      "between fluid and wall cells and the boundaries of Type = "
+      "displacement): the cells near the moving boundary move nearly "
+      "rigidly with it and the deformation spreads smoothly with the "
+      "distance, whatever the cell sizes (unlike the size part of the "
+      "Jacobian stiffening, which jumps at every refinement level). It "
+      "multiplies the Jacobian stiffening (set Size exponent = 0 for the "
+      "compression part alone). 0: none.");
+    prm.declare_entry(
+      "Distance scale",
+      "0",
+      Double(0),
+      "d_s of the distance-based stiffening (a length): the distance over "
+      "which the stiffness is about constant next to the moving boundary. "
+      "0: the mean size of the moving boundary's faces.");
+    prm.declare_entry(
       "Formulation",
       "total",
       Selection("total|incremental"),
@@ -157,6 +177,8 @@ namespace valvefsi
     elastic.poisson_ratio       = prm.get_double("Poisson ratio");
     elastic.incremental         = prm.get("Formulation") == "incremental";
     elastic.relaxation          = prm.get_double("Stiffening relaxation");
+    elastic.distance_exponent   = prm.get_double("Distance exponent");
+    elastic.distance_scale      = prm.get_double("Distance scale");
     elastic.current_stiffening =
       elastic.incremental || prm.get("Stiffening Jacobian") == "current";
     elastic.tolerance      = prm.get_double("Solver tolerance");
@@ -298,12 +320,15 @@ namespace valvefsi
                                                     bsection,
                                                     "Displacement");
               else if (b.second.type == "displacement")
-                boundary_data[id] =
-                  std::make_unique<Expression<dim>>(b.second.displacement,
-                                                    dim,
-                                                    context.constants,
-                                                    bsection,
-                                                    "Displacement");
+                {
+                  boundary_data[id] =
+                    std::make_unique<Expression<dim>>(b.second.displacement,
+                                                      dim,
+                                                      context.constants,
+                                                      bsection,
+                                                      "Displacement");
+                  moving_ids.insert(id);
+                }
               else if (b.second.type == "slide")
                 slide_ids.insert(id);
             }
@@ -363,12 +388,63 @@ namespace valvefsi
                                                            *reference,
                                                            params.elastic,
                                                            comm);
+        setup_boundary_distance();
         elastic->setup(owned, relevant, hanging, homogeneous);
       }
     output = std::make_unique<FieldOutput<dim>>(context.output_directory,
                                                 "mesh",
                                                 context.output_format,
                                                 comm);
+  }
+
+
+
+  template <int dim>
+  void
+  MeshMotionComponent<dim>::setup_boundary_distance()
+  {
+    if (params.elastic.distance_exponent <= 0)
+      return;
+    // the faces of the moving boundary, each once: between an owned wall
+    // cell and a fluid cell, and the owned cells' faces on a boundary of
+    // Type = displacement (undeformed vertices)
+    std::vector<dealii::Point<dim>> vertices;
+    const auto                      add = [&](const auto &face) {
+      vertices.clear();
+      for (const auto v : face->vertex_indices())
+        vertices.push_back(face->vertex(v));
+      moving_boundary.add_face(vertices);
+    };
+    for (const auto &cell : context.triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const auto f : cell->face_indices())
+          {
+            if (cell->at_boundary(f))
+              {
+                if (moving_ids.count(cell->face(f)->boundary_id()) > 0)
+                  add(cell->face(f));
+              }
+            else if (wall != nullptr &&
+                     wall->is_wall_cell(cell->material_id()) &&
+                     !wall->is_wall_cell(cell->neighbor(f)->material_id()))
+              add(cell->face(f));
+          }
+    moving_boundary.gather(context.mpi_communicator);
+    check_input(moving_boundary.n_faces() > 0,
+                "Mesh motion",
+                "Distance exponent",
+                "the distance stiffening needs a moving boundary (a "
+                "conforming wall, or a boundary with Type = displacement), "
+                "and this scene has none.");
+    elastic->set_boundary_distance(moving_boundary);
+    const double scale = params.elastic.distance_scale > 0 ?
+                           params.elastic.distance_scale :
+                           moving_boundary.mean_face_size();
+    if (context.verbosity >= 1 &&
+        dealii::Utilities::MPI::this_mpi_process(context.mpi_communicator) == 0)
+      std::cout << "mesh motion: distance stiffening to "
+                << moving_boundary.n_faces() << " moving faces, d_s = " << scale
+                << std::endl;
   }
 
 
@@ -591,6 +667,7 @@ namespace valvefsi
         make_homogeneous_constraints();
         elastic = std::make_unique<ElasticMeshSolver<dim>>(
           dofs, *reference, params.elastic, context.mpi_communicator);
+        setup_boundary_distance();
         elastic->setup(owned, relevant, hanging, homogeneous);
       }
     dealii::TimerOutput::Scope scope(context.timer, "mesh motion: solve");

@@ -9,6 +9,8 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <valvefsi/mesh_motion/boundary_distance.h>
+
 #include <memory>
 #include <vector>
 
@@ -32,7 +34,13 @@ namespace valvefsi
     bool current_stiffening = false;
     /// Weight of the newest configuration in the J of the stiffening
     /// (current_stiffening): J_s <- (1 - w) J_s + w J, once per step.
-    double       relaxation     = 1.0;
+    double relaxation = 1.0;
+    /// Distance-based stiffening (d_s / (d + d_s))^q, d the distance of
+    /// the undeformed point to the moving boundary: this q (0: none).
+    double distance_exponent = 0.0;
+    /// d_s of the distance stiffening; 0: the mean size of the moving
+    /// boundary's faces.
+    double       distance_scale = 0.0;
     double       tolerance      = 1e-10; ///< relative to the initial residual
     unsigned int max_iterations = 1000;
   };
@@ -43,11 +51,15 @@ namespace valvefsi
    * Sec. 2.2): find the mesh displacement d with the boundary data such that
    *
    *   int s(x) [2 mu eps(w):eps(d) + lambda div w div d] dx = 0,
-   *   s(x) = (J0 / J(x))^chi,
+   *   s(x) = (J0 / J(x))^chi (d_s / (d(x) + d_s))^q,
    *
    * where J is the Jacobian determinant of the map from the unit cell to
    * the undeformed cell (small cells are stiffer and deform less), J0 the
-   * mean of J, and chi the stiffening exponent (0: no stiffening). The
+   * mean of J, and chi the stiffening exponent (0: no stiffening); d(x) is
+   * the distance of the undeformed point to the moving boundary (the
+   * faces of set_boundary_distance(); q = 0: no distance stiffening), so
+   * that the cells near a moving interface move nearly rigidly with it
+   * whatever their size (Stein, Tezduyar & Benney 2003). The
    * problem is posed on the undeformed mesh (a total, linear formulation),
    * so its matrix is assembled and its AMG preconditioner built once; each
    * step is one CG solve with new boundary data.
@@ -70,6 +82,17 @@ namespace valvefsi
                       const dealii::Mapping<dim>    &reference_mapping,
                       const Parameters              &params,
                       MPI_Comm                       comm);
+
+    /**
+     * The moving boundary of the distance stiffening (before setup(); kept
+     * by reference until then). Needed when distance_exponent > 0.
+     */
+    void
+    set_boundary_distance(const BoundaryDistance<dim> &distance);
+
+    /// d_s of the distance stiffening in use (after setup()).
+    double
+    distance_scale() const;
 
     /**
      * Assemble the matrices: one with the hanging-node constraints
@@ -115,6 +138,10 @@ namespace valvefsi
     MPI_Comm                       comm;
     double                         j0 = 1.0;
     std::vector<double>            filtered_j; ///< per active cell and point
+    const BoundaryDistance<dim>   *boundary_distance = nullptr;
+    /// (d_s / (d + d_s))^q per active cell and point; empty: none
+    std::vector<double>                      distance_factor;
+    double                                   used_distance_scale     = 0;
     const dealii::AffineConstraints<double> *hanging_constraints     = nullptr;
     const dealii::AffineConstraints<double> *homogeneous_constraints = nullptr;
 

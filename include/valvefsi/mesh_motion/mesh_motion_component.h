@@ -157,6 +157,11 @@ namespace valvefsi
     initialize_mapping(dealii::MappingQCache<dim>                  &cache,
                        const dealii::TrilinosWrappers::MPI::Vector &d) const;
 
+    /// The moving boundary of the distance stiffening (collective; before
+    /// the elastic solver's setup).
+    void
+    setup_boundary_distance();
+
     /// hanging nodes, wall cells and the homogeneous boundary data
     void
     make_homogeneous_constraints();
@@ -193,8 +198,11 @@ namespace valvefsi
 
     std::unique_ptr<Expression<dim>> prescribed;
     std::map<dealii::types::boundary_id, std::unique_ptr<Expression<dim>>>
-                                            boundary_data;
-    std::set<dealii::types::boundary_id>    slide_ids;
+                                         boundary_data;
+    std::set<dealii::types::boundary_id> slide_ids;
+    /// boundaries of Type = displacement
+    std::set<dealii::types::boundary_id>    moving_ids;
+    BoundaryDistance<dim>                   moving_boundary;
     std::unique_ptr<ElasticMeshSolver<dim>> elastic;
 
     // a conforming wall drives the mesh: (mesh DoF, fluid DoF) of its cells
