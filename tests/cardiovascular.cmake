@@ -182,7 +182,7 @@ valvefsi_test(NAME mesh/distance-stiffening LABEL quick COMMAND
   --prm ${TPRM}/distance-stiffening-2d.prm --output-dir ${OUT}/distance-stiffening
   --relation "min_J|1 - 0.55*t|1e-8"
   --check "L2_u_error:0:1e-12:abs:max" --check "time:1:1e-12")
-# The default d_s, the mean size of the moving faces (1/8 on refinement 3):
+# The default d_s, the size of the smallest moving face (1/8 on refinement 3):
 # 1 - 0.3 t 1.125 / 0.625 = 1 - 0.54 t.
 valvefsi_test(NAME mesh/distance-stiffening-default-scale LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}

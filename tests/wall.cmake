@@ -179,9 +179,11 @@ valvefsi_test(NAME fsi/fixed-region-artery LABEL quick COMMAND
 # final amplitude instead of growing out of the wake for 15 s.
 # Quick: refinement 1 without the scene's band (5,800 DoFs), the first
 # period after the kick (2.5 <= t <= 3.6):
-# the frequency of u_y(A) and of the lift within 5 % of 2.0 (measured 1.998
-# and 1.968); the flag swings at least 40 % / 30 % of the reference amplitude
-# (measured 0.0445, 91.3: the oscillation is still growing).
+# the frequency of u_y(A) and of the lift within 5 % of 2.0 (measured 2.018
+# and 1.979); the flag swings at least 40 % / 30 % of the reference amplitude
+# (measured 0.0440, 98.8: the oscillation is still growing). The lift still
+# carries the decaying 2 dt wiggle of the kick at t = 2.5, which the
+# frequency count skips (hysteresis of a quarter amplitude).
 valvefsi_test(NAME fsi/turek-hron-fsi2-first-period LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
   --prm ${PRM}/turek-hron-fsi2.prm --output-dir ${OUT}/fsi2-first-period
@@ -189,14 +191,16 @@ valvefsi_test(NAME fsi/turek-hron-fsi2-first-period LABEL quick COMMAND
   --set "Geometry/Local refinement/Region steps=0"
   --oscillation "uy(A)|2.5:3.6|1.23e-3|80.6e-3|2.0|100,0.6,0.05"
   --oscillation "lift(cylinder+interface)|2.5:3.6|0.88|234.2|2.0|100,0.7,0.05")
-# The scene's band mesh (hanging faces in the fluid, current-cell stiffening)
-# through the kick on refinement 0: np = 2 against np = 1 (measured: the
-# same to 3e-11 relative at t = 2.6).
+# The scene's band (hanging faces in the fluid; Region steps = 1: the band
+# and the layer refined once) with its mesh motion (current-cell and
+# distance stiffening, the flag's faces gathered from both ranks) through
+# the kick on refinement 0: np = 2 against np = 1.
 valvefsi_test(NAME fsi/turek-hron-fsi2-band-np2 LABEL quick NP 2 COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/turek-hron-fsi2.prm
   --set Output/Format=none --set "Time/End time=2.6"
   --set "Geometry/Global refinement=0"
+  --set "Geometry/Local refinement/Region steps=1"
   --output-dir ${OUT}/fsi2-band-np2 --b-np 2 --all 1e-6 --floor 1e-6)
 # The split stiffening (J0/J_ref)^chi_size (J_ref/J)^chi of Mesh motion/
 # Size exponent is the plain (J0/J)^chi for chi_size = chi: the FSI2 flag

@@ -64,6 +64,7 @@ namespace valvefsi
         Assert(vertices.size() == 2, dealii::ExcInternalError());
         simplices.push_back({{vertices[0], vertices[1]}});
         size_sum += vertices[0].distance(vertices[1]);
+        size_min = std::min(size_min, vertices[0].distance(vertices[1]));
       }
     else if constexpr (dim == 3)
       {
@@ -79,6 +80,7 @@ namespace valvefsi
                                           vertices[2] - vertices[0])
                    .norm());
         size_sum += std::sqrt(area);
+        size_min = std::min(size_min, std::sqrt(area));
       }
     ++face_count;
   }
@@ -109,6 +111,7 @@ namespace valvefsi
         }
     face_count = dealii::Utilities::MPI::sum(face_count, comm);
     size_sum   = dealii::Utilities::MPI::sum(size_sum, comm);
+    size_min   = dealii::Utilities::MPI::min(size_min, comm);
   }
 
 
@@ -135,6 +138,15 @@ namespace valvefsi
   BoundaryDistance<dim>::n_faces() const
   {
     return face_count;
+  }
+
+
+
+  template <int dim>
+  double
+  BoundaryDistance<dim>::min_face_size() const
+  {
+    return face_count > 0 ? size_min : 0.0;
   }
 
 

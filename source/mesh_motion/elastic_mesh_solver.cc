@@ -102,7 +102,7 @@ namespace valvefsi
         Assert(boundary_distance != nullptr, dealii::ExcInternalError());
         used_distance_scale = params.distance_scale > 0 ?
                                 params.distance_scale :
-                                boundary_distance->mean_face_size();
+                                boundary_distance->min_face_size();
         distance_factor.assign(
           dof_handler.get_triangulation().n_active_cells() * quadrature.size(),
           1.0);

@@ -78,9 +78,12 @@ namespace valvefsi
       "Distance scale",
       "0",
       Double(0),
-      "d_s of the distance-based stiffening (a length): the distance over "
-      "which the stiffness is about constant next to the moving boundary. "
-      "0: the mean size of the moving boundary's faces.");
+      "d_s of the distance-based stiffening (a length): within about d_s of "
+      "the moving boundary the stiffness is about constant; beyond, it "
+      "falls as (d_s / d)^q. The smaller d_s, the better the cells at the "
+      "boundary's corners are protected (with q = 1 the displacement "
+      "gradient is no longer singular at a re-entrant corner beyond d_s). "
+      "0: the size of the smallest face of the moving boundary.");
     prm.declare_entry(
       "Formulation",
       "total",
@@ -439,7 +442,7 @@ namespace valvefsi
     elastic->set_boundary_distance(moving_boundary);
     const double scale = params.elastic.distance_scale > 0 ?
                            params.elastic.distance_scale :
-                           moving_boundary.mean_face_size();
+                           moving_boundary.min_face_size();
     if (context.verbosity >= 1 &&
         dealii::Utilities::MPI::this_mpi_process(context.mpi_communicator) == 0)
       std::cout << "mesh motion: distance stiffening to "

@@ -155,10 +155,18 @@ def oscillation(rows, column, t0, t1=float("inf")):
     values = [v for _, v in data]
     mean = 0.5 * (max(values) + min(values))
     amplitude = 0.5 * (max(values) - min(values))
+    # upward crossings of the mean, each after the signal has been below
+    # mean - amplitude/4 (hysteresis: a step-to-step wiggle at the mean,
+    # such as the decaying 2 dt oscillation after the FSI2 kick, is not a
+    # period)
     crossings = []
+    armed = False
     for (ta, a), (tb, b) in zip(data[:-1], data[1:]):
-        if a < mean <= b:
+        if a < mean - 0.25 * amplitude:
+            armed = True
+        if armed and a < mean <= b:
             crossings.append(ta + (mean - a) / (b - a) * (tb - ta))
+            armed = False
     frequency = float("nan")
     if len(crossings) >= 2:
         frequency = (len(crossings) - 1) / (crossings[-1] - crossings[0])
@@ -171,6 +179,11 @@ def check_oscillation(rows, spec):
     if len(tols) == 1:
         tols = tols * 3
     window = [float(x) for x in t0.split(":")]
+    if not any(window[0] <= float(r["time"]) <= (window + [float("inf")])[1]
+               for r in rows):
+        print("FAIL %-24s no rows in t=%s (the run ended at t=%s)"
+              % (column, t0, rows[-1]["time"] if rows else "?"))
+        return False
     mean, amp, freq, periods = oscillation(rows, column, *window)
     mean_ref, amp_ref, freq_ref = float(mean_ref), float(amp_ref), float(freq_ref)
     ok = True

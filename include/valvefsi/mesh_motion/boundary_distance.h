@@ -5,6 +5,7 @@
 #include <deal.II/base/point.h>
 
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace valvefsi
@@ -42,12 +43,17 @@ namespace valvefsi
     double
     mean_face_size() const;
 
+    /// Smallest face size.
+    double
+    min_face_size() const;
+
   private:
     /// segments in 2D, triangles in 3D
     using Simplex = std::array<dealii::Point<dim>, dim>;
     std::vector<Simplex> simplices;
     std::size_t          face_count = 0;
     double               size_sum   = 0;
+    double               size_min   = std::numeric_limits<double>::max();
   };
 
   /// Distance from @p p to the segment [a, b].

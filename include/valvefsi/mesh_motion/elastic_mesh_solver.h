@@ -38,8 +38,8 @@ namespace valvefsi
     /// Distance-based stiffening (d_s / (d + d_s))^q, d the distance of
     /// the undeformed point to the moving boundary: this q (0: none).
     double distance_exponent = 0.0;
-    /// d_s of the distance stiffening; 0: the mean size of the moving
-    /// boundary's faces.
+    /// d_s of the distance stiffening; 0: the size of the smallest face of
+    /// the moving boundary.
     double       distance_scale = 0.0;
     double       tolerance      = 1e-10; ///< relative to the initial residual
     unsigned int max_iterations = 1000;
