@@ -214,16 +214,15 @@ valvefsi_test(NAME mesh/size-exponent-identity LABEL quick COMMAND
   --set "Mesh motion/Stiffening exponent=2"
   --a-set "Mesh motion/Size exponent=-1" --b-set "Mesh motion/Size exponent=2"
   --output-dir ${OUT}/size-exponent-identity --all 1e-9 --floor 1e-9)
-# Long: the scene's mesh on refinement 2 (with its band) to t = 7.5, the
-# limit cycle over t >= 5 (four periods): mean (relative to the amplitude),
-# amplitude and frequency of u_y(A) and of the lift within 5 % of the
-# reference (issue requirement). About 2 h. Measured: u_y(A) 1.24e-3 +-
-# 75.4e-3 [1.936], lift 4.5 +- 211.3 [1.936]: the amplitudes are 6.4 % and
-# 9.8 % low, so this test fails (doc/design.md section 4).
+# Long: the scene (refinement 1, the band and the layer around the flag,
+# distance-stiffened mesh motion; 23,370 DoFs) to t = 7.5, the limit cycle
+# over t >= 5 (four periods): mean (relative to the amplitude), amplitude
+# and frequency of u_y(A) and of the lift within 5 % of the reference
+# (issue requirement). About 1 h. Measured: u_y(A) 1.43e-3 +- 82.18e-3
+# [1.964], lift 1.08 +- 243.4 [1.965]: +2.0 % / -1.8 % and +3.9 % / -1.7 %.
 valvefsi_test(NAME fsi/turek-hron-fsi2 LABEL long COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
   --prm ${PRM}/turek-hron-fsi2.prm --output-dir ${OUT}/fsi2
-  --set Output/Format=none --set "Geometry/Global refinement=2"
-  --set "Time/End time=7.5"
+  --set Output/Format=none --set "Time/End time=7.5"
   --oscillation "uy(A)|5|1.23e-3|80.6e-3|2.0|0.05"
   --oscillation "lift(cylinder+interface)|5|0.88|234.2|2.0|0.05")

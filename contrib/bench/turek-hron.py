@@ -16,9 +16,11 @@ motion.
 
 - FSI2 on band meshes, with --fsi2-band (instead of the above): global
   refinement L = 0, 1 (and 2 with --fsi2-fine) plus one more refinement of
-  the band BAND around the cylinder's back, the flag and its swept zone (the
-  scene's default mesh is L = 1), against the global refinement 1 without
-  the band as the baseline, measured in the same invocation. Writes
+  the band BAND around the cylinder's back, the flag and its swept zone,
+  the scene's own mesh (L = 1, the
+  band plus a layer around the flag refined once more) and the global
+  refinement 1 without the band as the baseline, measured in the same
+  invocation. Writes
   doc/benchmarks/turek-hron-band.md.
 
 Writes doc/benchmarks/turek-hron.md and turek-hron.png.
@@ -84,10 +86,14 @@ def band_main():
     rows = []
     cases = [("%d + band" % L, ["Geometry/Global refinement=%d" % L] + BAND_SETS)
              for L in ([0, 1, 2] if "--fsi2-fine" in sys.argv else [0, 1])]
+    # the scene's own mesh: the band plus a layer around the flag refined
+    # once more (its Region and distance-stiffened mesh motion)
+    cases.append(("1 + band + layer", ["Geometry/Global refinement=1"]))
     cases.append(("1 (baseline, no band)", ["Geometry/Global refinement=1"] + NO_BAND))
     for label, sets in cases:
         out = os.path.join(bc.WORK, "th-fsi2-band-" + label.split()[0] +
-                           ("-baseline" if "baseline" in label else ""))
+                           ("-baseline" if "baseline" in label else "") +
+                           ("-layer" if "layer" in label else ""))
         info, csv_rows = bc.run(prm2, sets, out, 1, allow_diverged=True)
         row, worst = fsi2_row(label, info, csv_rows)
         rows.append(row)
