@@ -63,7 +63,6 @@ namespace valvefsi
       {
         Assert(vertices.size() == 2, dealii::ExcInternalError());
         simplices.push_back({{vertices[0], vertices[1]}});
-        size_sum += vertices[0].distance(vertices[1]);
         size_min = std::min(size_min, vertices[0].distance(vertices[1]));
       }
     else if constexpr (dim == 3)
@@ -79,7 +78,6 @@ namespace valvefsi
                  dealii::cross_product_3d(vertices[3] - vertices[0],
                                           vertices[2] - vertices[0])
                    .norm());
-        size_sum += std::sqrt(area);
         size_min = std::min(size_min, std::sqrt(area));
       }
     ++face_count;
@@ -110,7 +108,6 @@ namespace valvefsi
           simplices.push_back(s);
         }
     face_count = dealii::Utilities::MPI::sum(face_count, comm);
-    size_sum   = dealii::Utilities::MPI::sum(size_sum, comm);
     size_min   = dealii::Utilities::MPI::min(size_min, comm);
   }
 
@@ -147,15 +144,6 @@ namespace valvefsi
   BoundaryDistance<dim>::min_face_size() const
   {
     return face_count > 0 ? size_min : 0.0;
-  }
-
-
-
-  template <int dim>
-  double
-  BoundaryDistance<dim>::mean_face_size() const
-  {
-    return face_count > 0 ? size_sum / face_count : 0.0;
   }
 
 

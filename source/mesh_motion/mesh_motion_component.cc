@@ -386,14 +386,7 @@ namespace valvefsi
       v->reinit(owned, relevant, comm);
 
     if (!prescribed && wall == nullptr)
-      {
-        elastic = std::make_unique<ElasticMeshSolver<dim>>(dofs,
-                                                           *reference,
-                                                           params.elastic,
-                                                           comm);
-        setup_boundary_distance();
-        elastic->setup(owned, relevant, hanging, homogeneous);
-      }
+      setup_elastic();
     output = std::make_unique<FieldOutput<dim>>(context.output_directory,
                                                 "mesh",
                                                 context.output_format,
@@ -404,10 +397,27 @@ namespace valvefsi
 
   template <int dim>
   void
+  MeshMotionComponent<dim>::setup_elastic()
+  {
+    elastic = std::make_unique<ElasticMeshSolver<dim>>(
+      dofs, *reference, params.elastic, context.mpi_communicator);
+    if (params.elastic.distance_exponent > 0)
+      setup_boundary_distance();
+    elastic->setup(owned, relevant, hanging, homogeneous);
+    if (params.elastic.distance_exponent > 0 && context.verbosity >= 1 &&
+        dealii::Utilities::MPI::this_mpi_process(context.mpi_communicator) == 0)
+      std::cout << "mesh motion: distance stiffening to "
+                << moving_boundary.n_faces()
+                << " moving faces, d_s = " << elastic->distance_scale()
+                << std::endl;
+  }
+
+
+
+  template <int dim>
+  void
   MeshMotionComponent<dim>::setup_boundary_distance()
   {
-    if (params.elastic.distance_exponent <= 0)
-      return;
     // the faces of the moving boundary, each once: between an owned wall
     // cell and a fluid cell, and the owned cells' faces on a boundary of
     // Type = displacement (undeformed vertices)
@@ -440,14 +450,6 @@ namespace valvefsi
                 "conforming wall, or a boundary with Type = displacement), "
                 "and this scene has none.");
     elastic->set_boundary_distance(moving_boundary);
-    const double scale = params.elastic.distance_scale > 0 ?
-                           params.elastic.distance_scale :
-                           moving_boundary.min_face_size();
-    if (context.verbosity >= 1 &&
-        dealii::Utilities::MPI::this_mpi_process(context.mpi_communicator) == 0)
-      std::cout << "mesh motion: distance stiffening to "
-                << moving_boundary.n_faces() << " moving faces, d_s = " << scale
-                << std::endl;
   }
 
 
@@ -668,10 +670,7 @@ namespace valvefsi
       {
         dealii::TimerOutput::Scope scope(context.timer, "mesh motion: setup");
         make_homogeneous_constraints();
-        elastic = std::make_unique<ElasticMeshSolver<dim>>(
-          dofs, *reference, params.elastic, context.mpi_communicator);
-        setup_boundary_distance();
-        elastic->setup(owned, relevant, hanging, homogeneous);
+        setup_elastic();
       }
     dealii::TimerOutput::Scope scope(context.timer, "mesh motion: solve");
     compute_displacement(t0, d_new);

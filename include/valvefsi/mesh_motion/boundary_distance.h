@@ -39,11 +39,7 @@ namespace valvefsi
     std::size_t
     n_faces() const;
 
-    /// Mean face size (length in 2D, square root of the area in 3D).
-    double
-    mean_face_size() const;
-
-    /// Smallest face size.
+    /// Smallest face size (length in 2D, square root of the area in 3D).
     double
     min_face_size() const;
 
@@ -52,7 +48,6 @@ namespace valvefsi
     using Simplex = std::array<dealii::Point<dim>, dim>;
     std::vector<Simplex> simplices;
     std::size_t          face_count = 0;
-    double               size_sum   = 0;
     double               size_min   = std::numeric_limits<double>::max();
   };
 

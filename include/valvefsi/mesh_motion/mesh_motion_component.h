@@ -157,6 +157,10 @@ namespace valvefsi
     initialize_mapping(dealii::MappingQCache<dim>                  &cache,
                        const dealii::TrilinosWrappers::MPI::Vector &d) const;
 
+    /// Create and set up the elastic solver (collective).
+    void
+    setup_elastic();
+
     /// The moving boundary of the distance stiffening (collective; before
     /// the elastic solver's setup).
     void
