@@ -240,10 +240,23 @@ namespace valvefsi
                                                      "Geometry",
                                                      "Boundary names");
 
-    {
-      dealii::TimerOutput::Scope scope(timer, "mesh");
-      create_mesh<dim>(triangulation, mesh_params, *boundary_names, constants);
-    }
+    // a scene of components that need no mesh (a shell alone) builds none
+    bool needs_mesh = false;
+    for (const auto &name : scene.components)
+      {
+        const auto it = ComponentRegistry<dim>::instance().all().find(name);
+        if (it != ComponentRegistry<dim>::instance().all().end() &&
+            it->second.needs_mesh)
+          needs_mesh = true;
+      }
+    if (needs_mesh)
+      {
+        dealii::TimerOutput::Scope scope(timer, "mesh");
+        create_mesh<dim>(triangulation,
+                         mesh_params,
+                         *boundary_names,
+                         constants);
+      }
 
     context = std::make_unique<SceneContext<dim>>(
       SceneContext<dim>{comm,
@@ -356,7 +369,9 @@ namespace valvefsi
     JsonObject run = run_summary(status, message);
     run.add("active_cells",
             static_cast<unsigned long long>(
-              triangulation.n_global_active_cells()));
+              triangulation.n_levels() > 0 ?
+                triangulation.n_global_active_cells() :
+                0));
     run.add("dofs", dofs_json);
     run.add("nonlinear_iterations",
             static_cast<unsigned long long>(nonlinear_iterations));
@@ -449,9 +464,12 @@ namespace valvefsi
       for (const auto &d : c->n_dofs())
         total_dofs += d.second;
     pout << "valvefsi: " << dim << "D scene '" << input.filename() << "', "
-         << triangulation.n_global_active_cells() << " cells, " << total_dofs
-         << " DoFs, " << dealii::Utilities::MPI::n_mpi_processes(comm)
-         << " MPI rank(s)" << std::endl;
+         << (triangulation.n_levels() > 0 ?
+               triangulation.n_global_active_cells() :
+               0)
+         << " cells, " << total_dofs << " DoFs, "
+         << dealii::Utilities::MPI::n_mpi_processes(comm) << " MPI rank(s)"
+         << std::endl;
 
     std::string status  = "completed";
     std::string message = "";

@@ -2,7 +2,8 @@
 """Run a valvefsi scene and check its functionals against reference values.
 
 Each --check is "COLUMN:REFERENCE:TOLERANCE[:KIND[:SELECT]]":
-  KIND   rel (default) -> |v - ref| <= tol * |ref|;  abs -> |v - ref| <= tol
+  KIND   rel (default) -> |v - ref| <= tol * |ref|;  abs -> |v - ref| <= tol;
+         ge -> v >= ref - tol;  le -> v <= ref + tol (bounds)
   SELECT last (default) | max | min | absmax | at=T (row with time closest to T)
 Each --series is "COLUMN|CSV|VALUE_COLUMN|SCALE|TOLERANCE": at every row,
   |v - SCALE * table(t)| <= TOL * max |SCALE * table| with the periodic
@@ -19,12 +20,14 @@ Each --oscillation is "COLUMN|T0|MEAN|AMPLITUDE|FREQUENCY|TOL" for a
   |AMPLITUDE|, |frequency - FREQUENCY| <= TOL FREQUENCY (TOL may be
   "t_mean,t_amplitude,t_frequency").
 Each --no-growth is "COLUMN|TOL": max over rows <= first row + TOL |first|.
+Each --constant is "COLUMN|TOL": max - min over rows <= TOL |first row|.
 The reference values and their sources are given where the test is defined
 (tests/CMakeLists.txt). Exits non-zero on any failed check.
 """
 import argparse
 import csv
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -85,6 +88,10 @@ def check(rows, spec):
     err = abs(v - ref)
     limit = tol * abs(ref) if kind == "rel" else tol
     ok = err <= limit
+    if kind == "ge":
+        ok = v >= ref - tol
+    elif kind == "le":
+        ok = v <= ref + tol
     rel = err / abs(ref) if ref != 0 else float("inf")
     print("%-4s %-24s %-8s t=%-10.6g value=%-16.10g reference=%-16.10g "
           "error=%.3e (rel %.3e) tolerance=%.3e %s"
@@ -139,7 +146,9 @@ def check_relation(rows, spec):
     column, expression, tol = spec.split("|")
     ref = []
     for r in rows:
-        env = {"col": lambda name, r=r: float(r[name]), "t": float(r["time"])}
+        env = {"col": lambda name, r=r: float(r[name]), "t": float(r["time"]),
+               "exp": math.exp, "sqrt": math.sqrt, "sin": math.sin,
+               "cos": math.cos, "pi": math.pi}
         ref.append(eval(expression, {"__builtins__": {}}, env))
     err = max(abs(float(r[column]) - x) for r, x in zip(rows, ref))
     limit = float(tol) * max(abs(x) for x in ref)
@@ -215,6 +224,20 @@ def check_no_growth(rows, spec):
     return ok
 
 
+def check_constant(rows, spec):
+    column, tol = spec.split("|")
+    values = [float(r[column]) for r in rows]
+    spread = max(values) - min(values)
+    limit = float(tol) * abs(values[0])
+    ok = spread <= limit
+    print("%s %-24s max - min = %.4g (relative %.3e over %d rows), "
+          "tolerance %.4g"
+          % ("PASS" if ok else "FAIL", column, spread,
+             spread / abs(values[0]) if values[0] else float("inf"),
+             len(values), limit))
+    return ok
+
+
 def scene_arguments(doc):
     """The options every scene-running test tool takes."""
     p = argparse.ArgumentParser(description=doc,
@@ -235,6 +258,7 @@ def main():
     p.add_argument("--relation", action="append", default=[])
     p.add_argument("--oscillation", action="append", default=[])
     p.add_argument("--no-growth", action="append", default=[])
+    p.add_argument("--constant", action="append", default=[])
     p.add_argument("--expect-status", default="completed")
     p.add_argument("--expect-exit-code", type=int, default=None)
     p.add_argument("--expect-file", action="append", default=[],
@@ -273,7 +297,8 @@ def main():
         ok = ok and present
         print("%s file %s %s" % ("PASS" if present else "FAIL", f,
                                  "exists" if present else "is missing"))
-    if a.check or a.series or a.relation or a.oscillation or a.no_growth:
+    if (a.check or a.series or a.relation or a.oscillation or a.no_growth
+            or a.constant):
         rows = read_csv(os.path.join(a.output_dir, "functionals.csv"))
         for spec in a.check:
             ok = check(rows, spec) and ok
@@ -285,6 +310,8 @@ def main():
             ok = check_oscillation(rows, spec) and ok
         for spec in a.no_growth:
             ok = check_no_growth(rows, spec) and ok
+        for spec in a.constant:
+            ok = check_constant(rows, spec) and ok
     sys.exit(0 if ok else 1)
 
 

@@ -197,6 +197,9 @@ namespace valvefsi
   struct ComponentEntry
   {
     std::string description;
+    /// false: the component works without the scene's mesh (a scene of
+    /// such components only builds no mesh at all)
+    bool needs_mesh = true;
     std::function<void(dealii::ParameterHandler &, const InputFile &)> declare;
     std::function<std::unique_ptr<Component<dim>>(const SceneContext<dim> &)>
       create;

@@ -1,0 +1,132 @@
+#ifndef valvefsi_shell_shell_component_h
+#define valvefsi_shell_shell_component_h
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/vector.h>
+
+#include <valvefsi/core/component.h>
+#include <valvefsi/shell/shell_contact.h>
+#include <valvefsi/shell/shell_loads.h>
+#include <valvefsi/shell/shell_model.h>
+#include <valvefsi/shell/shell_output.h>
+#include <valvefsi/shell/shell_parameters.h>
+
+#include <memory>
+
+namespace valvefsi
+{
+  namespace shell
+  {
+    /**
+     * The Kirchhoff-Love shell as a scene component ("shell"): statics
+     * (Newton, load stepping by the time loop or by Load steps) and
+     * dynamics (generalized-alpha). The shell is small and lives whole on
+     * every MPI rank (the same computation everywhere; rank 0 writes).
+     * It needs no fluid mesh.
+     */
+    template <int dim>
+    class ShellComponent : public Component<dim>
+    {
+    public:
+      explicit ShellComponent(const SceneContext<dim> &context);
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm, const InputFile &);
+
+      std::string
+      name() const override
+      {
+        return "shell";
+      }
+
+      unsigned int
+      order() const override
+      {
+        return 3;
+      }
+
+      void
+      parse_parameters(dealii::ParameterHandler &prm) override;
+      void
+      setup() override;
+      void
+      initialize(const double t0) override;
+      SolveReport
+      solve_steady() override;
+      SolveReport
+      predict(const TimeStepInfo &step) override;
+      SolveReport
+      solve_step(const TimeStepInfo &step) override;
+      void
+      accept_step(const TimeStepInfo &step) override;
+      void
+      reject_step() override;
+      FunctionalValues
+      functionals(const TimeStepInfo &step) override;
+      void
+      write_output(const unsigned int output_index,
+                   const double       time,
+                   const std::string &suffix) override;
+      std::string
+      step_summary() const override;
+      std::map<std::string, unsigned long long>
+      n_dofs() const override;
+      std::map<std::string, double>
+      phase_times() const override;
+
+      const ShellModel &
+      model() const
+      {
+        return shell_model;
+      }
+
+    private:
+      /// What the residual is assembled for.
+      struct Target
+      {
+        double              time;        ///< of the loads
+        double              load_factor; ///< 1, or the steady load step's
+        const TimeStepInfo *step;        ///< dynamic steps; nullptr: static
+      };
+
+      SolveReport
+      newton(const Target &target);
+
+      /// R = f_int - f_ext (+ inertia) at the iterate u; the tangent if
+      /// @p with_tangent. Returns max(|f_ext|, |f_int|) for the tolerance.
+      double
+      assemble(const Target &target, const bool with_tangent);
+
+      void
+      rebuild_sparsity();
+
+      const SceneContext<dim>          &context;
+      ShellParameters                   params;
+      ShellModel                        shell_model;
+      std::unique_ptr<ShellLoads>       loads;
+      std::unique_ptr<ShellConstraints> constraints;
+      std::unique_ptr<ShellContact>     contact;
+      std::unique_ptr<ShellOutput>      output;
+      bool                              is_root;
+
+      dealii::SparsityPattern      sparsity, contact_sparsity;
+      dealii::SparseMatrix<double> tangent, mass, linear_stiffness;
+      dealii::SparseDirectUMFPACK  direct;
+      /// constraint structure (homogeneous) and the current increment's
+      dealii::AffineConstraints<double> structure, increment;
+
+      dealii::Vector<double> u, v, a;             ///< at t_{n+1} (iterate)
+      dealii::Vector<double> u_old, v_old, a_old; ///< at t_n
+      dealii::Vector<double> residual, f_int, f_ext;
+
+      unsigned int last_iterations = 0;
+      double       max_mipe_top = 0, max_mipe_bottom = 0;
+      double       assembly_time = 0, solve_time = 0, contact_time = 0;
+    };
+  } // namespace shell
+} // namespace valvefsi
+
+#endif

@@ -1,0 +1,769 @@
+#include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/numerics/matrix_tools.h>
+
+#include <valvefsi/core/input_error.h>
+#include <valvefsi/shell/patch_generators.h>
+#include <valvefsi/shell/patch_io.h>
+#include <valvefsi/shell/shell_assembly.h>
+#include <valvefsi/shell/shell_component.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace valvefsi
+{
+  namespace shell
+  {
+    namespace
+    {
+      // K += factor M for a matrix M whose pattern is part of K's.
+      void
+      add_scaled(dealii::SparseMatrix<double>       &K,
+                 const double                        factor,
+                 const dealii::SparseMatrix<double> &M)
+      {
+        for (unsigned int i = 0; i < M.m(); ++i)
+          for (auto it = M.begin(i); it != M.end(i); ++it)
+            K.add(i, it->column(), factor * it->value());
+      }
+
+      // The named displacement points of Output/Points.
+      struct NamedPoint
+      {
+        std::string  name;
+        unsigned int patch;
+        double       u, v;
+      };
+
+      std::vector<NamedPoint>
+      parse_points(const std::string &text, const ShellModel &model)
+      {
+        std::vector<NamedPoint> points;
+        for (const auto &item : split_items(text, false))
+          {
+            const auto eq = item.find('=');
+            check_input(eq != std::string::npos,
+                        "Shell/Output",
+                        "Points",
+                        "the item '" + item +
+                          "' needs the form 'name = k@u,v'.");
+            auto name  = item.substr(0, eq);
+            name       = name.substr(0, name.find_last_not_of(" \t") + 1);
+            auto where = item.substr(eq + 1);
+            where      = where.substr(where.find_first_not_of(" \t"));
+            const auto loc =
+              parse_location(where, model, "Shell/Output", "Points", true);
+            check_input(loc.kind != Location::Kind::edge,
+                        "Shell/Output",
+                        "Points",
+                        "'" + where + "' is an edge, not a point.");
+            points.push_back(NamedPoint{name, loc.patch, loc.u, loc.v});
+          }
+        return points;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    ShellComponent<dim>::ShellComponent(const SceneContext<dim> &context)
+      : context(context)
+      , is_root(dealii::Utilities::MPI::this_mpi_process(
+                  context.mpi_communicator) == 0)
+    {}
+
+
+
+    template <int dim>
+    void
+    ShellComponent<dim>::declare_parameters(dealii::ParameterHandler &prm,
+                                            const InputFile &)
+    {
+      ShellParameters::declare_parameters(prm);
+    }
+
+
+
+    template <int dim>
+    void
+    ShellComponent<dim>::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      check_input(dim == 3,
+                  "Scene",
+                  "Dimension",
+                  "the shell component is a surface in 3D and needs "
+                  "Dimension = 3.");
+      params.parse_parameters(prm);
+    }
+
+
+
+    template <int dim>
+    void
+    ShellComponent<dim>::setup()
+    {
+      // the patches
+      std::vector<NurbsPatch> patches;
+      try
+        {
+          if (params.source == "generator")
+            patches.push_back(
+              generators::create(params.generator, params.arguments));
+          else if (params.source == "patch file")
+            patches = read_patch_file(
+              resolve_path(params.file, context.input_directory));
+          else
+            {
+              const auto star = params.file.find('*');
+              check_input(star != std::string::npos,
+                          "Shell/Geometry",
+                          "File",
+                          "the smesh file name needs a '*' for the patch "
+                          "number (e.g. smesh.*.txt).");
+              for (unsigned int i = 1; i <= params.n_files; ++i)
+                {
+                  std::string f = params.file;
+                  f.replace(star, 1, std::to_string(i));
+                  patches.push_back(
+                    read_smesh_file(resolve_path(f, context.input_directory)));
+                }
+            }
+        }
+      catch (const std::invalid_argument &e)
+        {
+          throw InputError(params.source == "generator" ? "Shell/Geometry" :
+                                                          "Shell/Geometry",
+                           params.source == "generator" ? "Arguments" : "File",
+                           e.what());
+        }
+      for (auto &p : patches)
+        {
+          p.refine(params.elevate, params.subdivide);
+          shell_model.add_patch(p);
+        }
+      shell_model.distribute_dofs(params.merge_tolerance);
+      shell_model.setup_quadrature(params.extra_quadrature);
+
+      if (is_root && !params.patch_output_file.empty())
+        {
+          std::ofstream           out(context.output_directory + "/" +
+                            params.patch_output_file);
+          std::vector<NurbsPatch> refined;
+          for (unsigned int k = 0; k < shell_model.n_patches(); ++k)
+            refined.push_back(shell_model.patch(k));
+          write_patches(out, refined);
+        }
+
+      constraints = std::make_unique<ShellConstraints>(params,
+                                                       shell_model,
+                                                       context.constants);
+      loads =
+        std::make_unique<ShellLoads>(params, shell_model, context.constants);
+      if (params.contact)
+        contact = std::make_unique<ShellContact>(shell_model,
+                                                 params.contact_penalty,
+                                                 params.contact_distance,
+                                                 params.contact_search);
+      // check the output points now (input errors before the run)
+      parse_points(params.points, shell_model);
+      for (const auto &item : split_items(params.reactions, false))
+        {
+          const auto eq = item.find('=');
+          check_input(eq != std::string::npos,
+                      "Shell/Output",
+                      "Reactions",
+                      "the item '" + item +
+                        "' needs the form 'name = k:edge'.");
+          auto where = item.substr(eq + 1);
+          where      = where.substr(where.find_first_not_of(" \t"));
+          parse_location(
+            where, shell_model, "Shell/Output", "Reactions", false);
+        }
+
+      const unsigned int     n = shell_model.n_dofs();
+      dealii::Vector<double> zero_state(n);
+      constraints->make_increment_constraints(
+        context.time.start_time, 1.0, zero_state, true, structure);
+      dealii::DynamicSparsityPattern dsp(n, n);
+      shell_model.add_sparsity(dsp);
+      structure.condense(dsp);
+      sparsity.copy_from(dsp);
+      mass.reinit(sparsity);
+      if (params.dynamic)
+        assemble_mass(shell_model,
+                      params.material.density * params.material.thickness,
+                      mass);
+      tangent.reinit(sparsity);
+      if (params.linear)
+        {
+          linear_stiffness.reinit(sparsity);
+          dealii::Vector<double> zero(n), f(n);
+          assemble_internal(
+            shell_model, params.material, zero, f, &linear_stiffness, 1.0);
+        }
+      for (auto *vec :
+           {&u, &v, &a, &u_old, &v_old, &a_old, &residual, &f_int, &f_ext})
+        vec->reinit(n);
+      output = std::make_unique<ShellOutput>(context.output_directory, "shell");
+
+      if (is_root && context.verbosity >= 1)
+        {
+          unsigned int p_min = 100, p_max = 0;
+          for (unsigned int k = 0; k < shell_model.n_patches(); ++k)
+            for (unsigned int d = 0; d < 2; ++d)
+              {
+                p_min = std::min(p_min, shell_model.patch(k).knots(d).degree());
+                p_max = std::max(p_max, shell_model.patch(k).knots(d).degree());
+              }
+          std::cout << "shell: " << shell_model.n_patches() << " patch(es), "
+                    << shell_model.elements().size() << " elements of degree "
+                    << p_min
+                    << (p_max != p_min ? "-" + std::to_string(p_max) :
+                                         std::string())
+                    << ", " << shell_model.n_nodes() << " control points, " << n
+                    << " DoFs (" << constraints->n_constrained()
+                    << " constrained), " << shell_model.n_quadrature_points()
+                    << " Gauss points" << (params.linear ? ", linear" : "")
+                    << (params.dynamic ? ", dynamic" : ", static") << std::endl;
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    ShellComponent<dim>::rebuild_sparsity()
+    {
+      const unsigned int             n = shell_model.n_dofs();
+      dealii::DynamicSparsityPattern dsp(n, n);
+      shell_model.add_sparsity(dsp);
+      contact->add_sparsity(dsp);
+      structure.condense(dsp);
+      // the new pattern is used by the tangent only; mass and linear
+      // stiffness keep theirs (added entry by entry)
+      tangent.clear();
+      contact_sparsity.copy_from(dsp);
+      tangent.reinit(contact_sparsity);
+    }
+
+
+
+    template <int dim>
+    void
+    ShellComponent<dim>::initialize(const double t0)
+    {
+      const std::string section = "Shell/Initial conditions";
+      Expression<3>     u0(params.initial_displacement,
+                       3,
+                       context.constants,
+                       section,
+                       "Displacement");
+      Expression<3>     v0(
+        params.initial_velocity, 3, context.constants, section, "Velocity");
+      u0.function().set_time(t0);
+      v0.function().set_time(t0);
+      dealii::Vector<double> val(3);
+      for (unsigned int n = 0; n < shell_model.n_nodes(); ++n)
+        {
+          if (!u0.is_zero())
+            {
+              u0.function().vector_value(shell_model.reference_position(n),
+                                         val);
+              for (unsigned int c = 0; c < 3; ++c)
+                u[3 * n + c] = val[c];
+            }
+          if (!v0.is_zero())
+            {
+              v0.function().vector_value(shell_model.reference_position(n),
+                                         val);
+              for (unsigned int c = 0; c < 3; ++c)
+                v[3 * n + c] = val[c];
+            }
+        }
+      for (const auto &c : constraints->values(t0, 1.0))
+        u[c.first] = c.second;
+      a = 0;
+      if (contact)
+        contact->accept(u);
+      if (params.dynamic &&
+          context.time.mode == TimeParameters::Mode::transient)
+        {
+          // consistent initial acceleration M a0 = f_ext - f_int - c M v0
+          Target target{t0, 1.0, nullptr};
+          a = 0;
+          assemble(target, false);
+          dealii::Vector<double> rhs(residual);
+          rhs *= -1;
+          dealii::Vector<double> mv(u.size());
+          mass.vmult(mv, v);
+          rhs.add(-params.mass_damping, mv);
+          tangent = 0;
+          add_scaled(tangent, 1.0, mass);
+          structure.condense(tangent, rhs);
+          direct.initialize(tangent);
+          direct.vmult(a, rhs);
+          structure.distribute(a);
+        }
+      u_old = u;
+      v_old = v;
+      a_old = a;
+    }
+
+
+
+    template <int dim>
+    double
+    ShellComponent<dim>::assemble(const Target &target, const bool with_tangent)
+    {
+      dealii::Timer      timer;
+      const unsigned int n = u.size();
+      f_int                = 0;
+      f_ext                = 0;
+      if (with_tangent)
+        tangent = 0;
+      dealii::SparseMatrix<double> *K = with_tangent ? &tangent : nullptr;
+
+      // the state where the forces are evaluated
+      const TimeStepInfo    *step = target.step;
+      const double           af   = step ? step->scheme.alpha_f : 1.0;
+      dealii::Vector<double> u_eval(u);
+      if (step)
+        {
+          u_eval = u_old;
+          u_eval.add(af, u, -af, u_old);
+        }
+      if (params.linear)
+        {
+          linear_stiffness.vmult(f_int, u_eval);
+          if (K)
+            add_scaled(*K, af, linear_stiffness);
+        }
+      else
+        assemble_internal(shell_model, params.material, u_eval, f_int, K, af);
+      const double t = step ? step->t_alpha_f() : target.time;
+      loads->assemble(
+        t, target.load_factor, u_eval, params.linear, f_ext, K, af);
+      const double scale = std::max(f_int.l2_norm(), f_ext.l2_norm());
+      residual           = f_int;
+      residual -= f_ext;
+      if (contact)
+        contact->assemble(u_eval, residual, K, af);
+      if (step)
+        {
+          const auto  &s  = step->scheme;
+          const double dt = step->dt;
+          // a_{n+am}, v_{n+af} of the Newmark update of the iterate u
+          dealii::Vector<double> acc(n), vel(n), ma(n);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              const double a1 =
+                (u[i] - u_old[i] - dt * v_old[i]) / (s.beta * dt * dt) -
+                (0.5 / s.beta - 1) * a_old[i];
+              const double v1 =
+                v_old[i] + dt * ((1 - s.gamma) * a_old[i] + s.gamma * a1);
+              acc[i] = a_old[i] + s.alpha_m * (a1 - a_old[i]);
+              vel[i] = v_old[i] + s.alpha_f * (v1 - v_old[i]);
+              a[i]   = a1;
+              v[i]   = v1;
+            }
+          acc.add(params.mass_damping, vel);
+          mass.vmult(ma, acc);
+          residual += ma;
+          if (K)
+            add_scaled(*K,
+                       s.alpha_m / (s.beta * dt * dt) + params.mass_damping *
+                                                          s.alpha_f * s.gamma /
+                                                          (s.beta * dt),
+                       mass);
+        }
+      assembly_time += timer.wall_time();
+      return scale;
+    }
+
+
+
+    template <int dim>
+    SolveReport
+    ShellComponent<dim>::newton(const Target &target)
+    {
+      SolveReport            report;
+      const unsigned int     n = u.size();
+      const double           t = target.step ? target.step->t_new : target.time;
+      const auto             bc = constraints->values(t, target.load_factor);
+      dealii::Vector<double> du(n), rhs(n);
+      for (unsigned int it = 0; it <= params.max_iterations; ++it)
+        {
+          if (contact)
+            {
+              dealii::Vector<double> u_eval(u);
+              if (target.step)
+                {
+                  const double af = target.step->scheme.alpha_f;
+                  u_eval          = u_old;
+                  u_eval.add(af, u, -af, u_old);
+                }
+              contact->search(u_eval);
+              rebuild_sparsity();
+            }
+          const double scale = assemble(target, true);
+          // the residual of the free DoFs (tied ones added to their masters)
+          rhs = residual;
+          structure.condense(rhs);
+          const double norm = rhs.l2_norm();
+          constraints->make_increment_constraints(
+            t, target.load_factor, u, false, increment);
+          double violation = 0;
+          for (unsigned int i = 0; i < n; ++i)
+            if (increment.is_inhomogeneously_constrained(i))
+              violation =
+                std::max(violation, std::abs(increment.get_inhomogeneity(i)));
+          (void)bc;
+          if (it == 0)
+            report.initial_residual = norm;
+          report.final_residual = norm;
+          if (!std::isfinite(norm))
+            {
+              report.converged = false;
+              report.diverged  = true;
+              report.accepted  = false;
+              report.message   = "the shell residual is not a number";
+              return report;
+            }
+          if (context.verbosity >= 2 && is_root)
+            std::cout << "    shell Newton " << it
+                      << ": |R| = " << std::scientific << std::setprecision(3)
+                      << norm << " (scale " << scale << ")" << std::defaultfloat
+                      << std::endl;
+          if (violation <= 1e-14 * std::max(1.0, u.linfty_norm()) &&
+              norm <= std::max(params.absolute_tolerance,
+                               params.relative_tolerance * scale))
+            {
+              report.nonlinear_iterations = it;
+              return report;
+            }
+          if (it == params.max_iterations)
+            break;
+          rhs = residual;
+          rhs *= -1;
+          du = 0;
+          increment.condense(tangent, rhs);
+          dealii::Timer timer;
+          direct.initialize(tangent);
+          direct.vmult(du, rhs);
+          increment.distribute(du);
+          solve_time += timer.wall_time();
+          u += du;
+          ++report.linear_iterations;
+        }
+      report.nonlinear_iterations = params.max_iterations;
+      report.converged            = false;
+      report.accepted             = false;
+      std::ostringstream msg;
+      msg << "the shell's Newton iteration did not converge in "
+          << params.max_iterations << " iterations (|R| = " << std::scientific
+          << std::setprecision(2) << report.final_residual << ")";
+      report.message = msg.str();
+      return report;
+    }
+
+
+
+    template <int dim>
+    SolveReport
+    ShellComponent<dim>::solve_steady()
+    {
+      SolveReport total;
+      for (unsigned int k = 1; k <= params.load_steps; ++k)
+        {
+          const Target      target{context.time.start_time,
+                              static_cast<double>(k) / params.load_steps,
+                              nullptr};
+          const SolveReport r = newton(target);
+          total.nonlinear_iterations += r.nonlinear_iterations;
+          total.linear_iterations += r.linear_iterations;
+          if (k == 1)
+            total.initial_residual = r.initial_residual;
+          total.final_residual = r.final_residual;
+          if (!r.accepted)
+            {
+              total.converged = false;
+              total.accepted  = false;
+              total.diverged  = r.diverged;
+              total.message   = "load step " + std::to_string(k) + " of " +
+                              std::to_string(params.load_steps) + ": " +
+                              r.message;
+              u = u_old;
+              return total;
+            }
+          loads->accept(u);
+          if (contact)
+            contact->accept(u);
+          u_old = u;
+        }
+      last_iterations = total.nonlinear_iterations;
+      return total;
+    }
+
+
+
+    template <int dim>
+    SolveReport
+    ShellComponent<dim>::predict(const TimeStepInfo &)
+    {
+      // the iterate starts from the last state (constant displacement)
+      u = u_old;
+      return SolveReport();
+    }
+
+
+
+    template <int dim>
+    SolveReport
+    ShellComponent<dim>::solve_step(const TimeStepInfo &step)
+    {
+      if (params.dynamic)
+        {
+          const Target target{step.t_new, 1.0, &step};
+          const auto   r  = newton(target);
+          last_iterations = r.nonlinear_iterations;
+          return r;
+        }
+      // quasi-static: equilibrium at the loads of t_{n+1}, with the
+      // increment from t_n halved if Newton fails (Step halvings)
+      SolveReport            total;
+      double                 t0 = step.t_old, t1 = step.t_new;
+      unsigned int           halvings = 0;
+      dealii::Vector<double> u_start(u);
+      while (true)
+        {
+          const Target      target{t1, 1.0, nullptr};
+          const SolveReport r = newton(target);
+          total.nonlinear_iterations += r.nonlinear_iterations;
+          total.linear_iterations += r.linear_iterations;
+          total.final_residual = r.final_residual;
+          if (r.accepted)
+            {
+              if (t1 >= step.t_new)
+                break;
+              loads->accept(u);
+              if (contact)
+                contact->accept(u);
+              u_start = u;
+              t0      = t1;
+              t1      = step.t_new;
+              continue;
+            }
+          if (halvings >= params.max_step_halvings)
+            {
+              total.converged = false;
+              total.accepted  = false;
+              total.diverged  = r.diverged;
+              total.message   = r.message;
+              break;
+            }
+          ++halvings;
+          u  = u_start;
+          t1 = 0.5 * (t0 + t1);
+        }
+      last_iterations = total.nonlinear_iterations;
+      return total;
+    }
+
+
+
+    template <int dim>
+    void
+    ShellComponent<dim>::accept_step(const TimeStepInfo &)
+    {
+      loads->accept(u);
+      if (contact)
+        contact->accept(u);
+      u_old = u;
+      v_old = v;
+      a_old = a;
+    }
+
+
+
+    template <int dim>
+    void
+    ShellComponent<dim>::reject_step()
+    {
+      u = u_old;
+      v = v_old;
+      a = a_old;
+    }
+
+
+
+    template <int dim>
+    FunctionalValues
+    ShellComponent<dim>::functionals(const TimeStepInfo &)
+    {
+      FunctionalValues values;
+      for (const auto &p : parse_points(params.points, shell_model))
+        {
+          const auto d = shell_model.displacement(p.patch, p.u, p.v, u);
+          values.emplace_back(p.name + "_ux", d[0]);
+          values.emplace_back(p.name + "_uy", d[1]);
+          values.emplace_back(p.name + "_uz", d[2]);
+        }
+      for (const auto &item : split_items(params.reactions, false))
+        {
+          const auto eq   = item.find('=');
+          auto       name = item.substr(0, eq);
+          name            = name.substr(0, name.find_last_not_of(" \t") + 1);
+          auto where      = item.substr(eq + 1);
+          where           = where.substr(where.find_first_not_of(" \t"));
+          const auto loc  = parse_location(
+            where, shell_model, "Shell/Output", "Reactions", false);
+          dealii::Tensor<1, 3> r;
+          for (const unsigned int n : location_nodes(shell_model, loc))
+            for (unsigned int c = 0; c < 3; ++c)
+              r[c] += residual[3 * n + c];
+          values.emplace_back(name + "_Rx", r[0]);
+          values.emplace_back(name + "_Ry", r[1]);
+          values.emplace_back(name + "_Rz", r[2]);
+        }
+      // the maximum in-plane principal strain on both faces
+      max_mipe_top = max_mipe_bottom = -1e300;
+      const double h                 = params.material.thickness;
+      for (const auto &e : shell_model.elements())
+        for (const auto &p : e.points)
+          {
+            const auto q = shell_model.current_q(e, p, u);
+            max_mipe_top =
+              std::max(max_mipe_top,
+                       max_principal_strain(p.reference, q, h / 2));
+            max_mipe_bottom =
+              std::max(max_mipe_bottom,
+                       max_principal_strain(p.reference, q, -h / 2));
+          }
+      values.emplace_back("shell_mipe_top", max_mipe_top);
+      values.emplace_back("shell_mipe_bottom", max_mipe_bottom);
+      if (params.energy_output)
+        {
+          dealii::Vector<double> mv(u.size());
+          mass.vmult(mv, v);
+          values.emplace_back("kinetic_energy", 0.5 * (v * mv));
+          dealii::Vector<double> ku(u.size());
+          const double           kinetic = 0.5 * (v * mv);
+          double                 strain  = 0;
+          if (params.linear)
+            {
+              linear_stiffness.vmult(ku, u);
+              strain = 0.5 * (u * ku);
+            }
+          else
+            strain = strain_energy(shell_model, params.material, u);
+          values.emplace_back("strain_energy", strain);
+          values.emplace_back("total_energy", kinetic + strain);
+        }
+      if (contact)
+        {
+          const auto &f = contact->patch_forces();
+          for (unsigned int k = 0; k < f.size(); ++k)
+            for (unsigned int c = 0; c < 3; ++c)
+              values.emplace_back("contact_force_" + std::to_string(k) + "_" +
+                                    std::string(1, 'x' + c),
+                                  f[k][c]);
+          values.emplace_back("contact_min_distance", contact->min_distance());
+          values.emplace_back("contact_points", contact->n_active());
+        }
+      values.emplace_back("shell_newton", last_iterations);
+      return values;
+    }
+
+
+
+    template <int dim>
+    void
+    ShellComponent<dim>::write_output(const unsigned int output_index,
+                                      const double       time,
+                                      const std::string &suffix)
+    {
+      if (!is_root || context.output_format == "none")
+        return;
+      output->write(shell_model,
+                    params.material,
+                    suffix == "_last_good" ? u_old : u,
+                    params.output_subdivisions,
+                    output_index,
+                    time,
+                    suffix);
+    }
+
+
+
+    template <int dim>
+    std::string
+    ShellComponent<dim>::step_summary() const
+    {
+      std::ostringstream s;
+      s << "shell MIPE " << std::setprecision(3) << max_mipe_top << "/"
+        << max_mipe_bottom;
+      if (contact)
+        s << " contact " << contact->n_active();
+      return s.str();
+    }
+
+
+
+    template <int dim>
+    std::map<std::string, unsigned long long>
+    ShellComponent<dim>::n_dofs() const
+    {
+      return {{"shell", shell_model.n_dofs()}};
+    }
+
+
+
+    template <int dim>
+    std::map<std::string, double>
+    ShellComponent<dim>::phase_times() const
+    {
+      std::map<std::string, double> t{{"shell assembly", assembly_time},
+                                      {"shell solve", solve_time}};
+      if (contact)
+        t["shell contact search"] = contact->search_time();
+      return t;
+    }
+
+
+
+    template class ShellComponent<2>;
+    template class ShellComponent<3>;
+  } // namespace shell
+
+
+
+  namespace
+  {
+    template <int dim>
+    struct RegisterShellComponent
+    {
+      RegisterShellComponent()
+      {
+        ComponentEntry<dim> entry;
+        entry.description =
+          "Kirchhoff-Love isogeometric shells (B-spline/NURBS patches, "
+          "St. Venant-Kirchhoff or Lee-Sacks, statics and dynamics, "
+          "leaflet contact); needs no fluid mesh.";
+        entry.declare    = &shell::ShellComponent<dim>::declare_parameters;
+        entry.needs_mesh = false;
+        entry.create     = [](const SceneContext<dim> &context) {
+          return std::unique_ptr<Component<dim>>(
+            new shell::ShellComponent<dim>(context));
+        };
+        ComponentRegistry<dim>::instance().add("shell", entry);
+      }
+    };
+    RegisterShellComponent<2> register_shell_2d;
+    RegisterShellComponent<3> register_shell_3d;
+  } // namespace
+} // namespace valvefsi
