@@ -102,3 +102,24 @@ valvefsi_test(NAME shell/contact-plates LABEL quick COMMAND ${SCENE_TOOL}
   --set Output/Format=none
   --relation "contact_force_1_z|t|1e-6" --relation "contact_force_0_z|-t|1e-6"
   --check "contact_min_distance:0.0168:0:ge:min")
+# Three leaflets closing under pressure: at t = 0.2 the free-edge midpoint
+# of leaflet 1 (initially at (-1, 0, 1.5)) is within 0.1 of the axis
+# (u_x >= 0.9) and on the symmetry plane y = 0 (|u_y| <= 0.01), the leaflets
+# touch (contact points >= 1), and the signed distance of every contact
+# point stays positive over the whole closing (no interpenetration).
+valvefsi_test(NAME shell/three-leaflets LABEL quick COMMAND ${SCENE_TOOL}
+  --prm ${PRM}/shell-three-leaflets.prm --output-dir ${OUT}/shell-leaflets
+  --set Output/Format=none
+  --check "F1_ux:0.9:0:ge:last" --check "F1_uy:0:0.01:abs:last"
+  --check "contact_points:1:0:ge:last" --check "contact_min_distance:0:0:ge:min")
+
+# --- MPI: the shell is replicated on every rank; np = 2 gives np = 1 -------
+valvefsi_test(NAME mpi/shell-contact-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --prm ${PRM}/shell-contact-plates.prm --output-dir ${OUT}/shell-contact-np2
+  --set Output/Format=none --b-np 2 --all 1e-10)
+
+# --- Bad input: one-line errors naming the file, section and entry --------
+valvefsi_test(NAME input/shell-bad-input LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/shell_bad_input.py --exe ${EXE}
+  --prm ${PRM}/shell-sze-cantilever.prm)

@@ -178,6 +178,13 @@ namespace valvefsi
                     double s = 0;
                     for (unsigned int c = 0; c < 3; ++c)
                       s += (x[c] - xb[c]) * normal[c];
+                    // only orthogonal projections: a closest point on the
+                    // free boundary of B with the point beside the edge
+                    // (not over the surface) is no contact
+                    const double tangential =
+                      std::sqrt(std::max(0.0, d * d - s * s));
+                    if (tangential > 0.25 * r_c)
+                      continue;
                     Pair p{ea, qa, eb, uv, normal, s, 0};
                     best[elements[eb].patch] = p;
                   }
@@ -192,6 +199,7 @@ namespace valvefsi
                                                         (p.distance >= 0 ? 1 : -1);
                 p.distance *= p.side;
                 smallest = std::min(smallest, p.distance);
+                near.push_back(p);
                 if (p.distance < r_c)
                   {
                     pairs.push_back(p);
@@ -297,14 +305,17 @@ namespace valvefsi
     ShellContact::accept(const dealii::Vector<double> &U)
     {
       search(U);
-      // remember the side of every point that is near another patch (also
-      // those beyond r_c: pairs only holds the active ones, so search the
-      // sides of all points within the search distance again)
+      // remember the side of every point within the search distance of
+      // another patch in this accepted state; a point that leaves it
+      // forgets its side (it is found again from an accepted state before
+      // it can reach the other surface, as long as a step moves it less
+      // than the search distance)
       const auto &elements = model.elements();
-      (void)elements;
-      for (const auto &p : pairs)
-        sides[std::make_pair(point_offset[p.element_a] + p.point_a,
-                             elements[p.element_b].patch)] = p.side;
+      std::map<std::pair<unsigned int, unsigned int>, int> kept;
+      for (const auto &p : near)
+        kept[std::make_pair(point_offset[p.element_a] + p.point_a,
+                            elements[p.element_b].patch)] = p.side;
+      sides.swap(kept);
     }
   } // namespace shell
 } // namespace valvefsi

@@ -112,7 +112,8 @@ namespace valvefsi
       const ShellModel &model;
       double            k_c, r_c, search_distance;
 
-      std::vector<Pair> pairs;
+      std::vector<Pair> pairs; ///< active: g < r_c
+      std::vector<Pair> near;  ///< closest points within the search distance
       std::map<std::pair<unsigned int, unsigned int>, int>
                                         sides; ///< (global point, patch)
       std::vector<unsigned int>         point_offset;
