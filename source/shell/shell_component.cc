@@ -201,10 +201,12 @@ namespace valvefsi
       tangent.reinit(sparsity);
       if (params.linear)
         {
+          dealii::Timer timer;
           linear_stiffness.reinit(sparsity);
           dealii::Vector<double> zero(n), f(n);
           assemble_internal(
             shell_model, params.material, zero, f, &linear_stiffness, 1.0);
+          assembly_time += timer.wall_time();
         }
       for (auto *vec :
            {&u, &v, &a, &u_old, &v_old, &a_old, &residual, &f_int, &f_ext})
