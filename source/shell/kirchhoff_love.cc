@@ -229,3 +229,170 @@ namespace valvefsi
                           const std::array<ADSecond, 15> &);
   } // namespace shell
 } // namespace valvefsi
+
+
+
+namespace valvefsi
+{
+  namespace shell
+  {
+    void
+    st_venant_kirchhoff_derivatives(const ShellMaterial          &m,
+                                    const ReferencePoint         &ref,
+                                    const std::array<double, 15> &q,
+                                    double                       &psi,
+                                    double                        g[15],
+                                    double                        H[15][15],
+                                    const bool                    with_hessian)
+    {
+      // the normal n(a1, a2) and its first and second derivatives by a
+      // 6-variable nested forward AD (cheap); everything else by hand
+      using N1 = Sacado::Fad::SFad<double, 6>;
+      using N2 = Sacado::Fad::SFad<N1, 6>;
+      N2 a1[3], a2[3], nn[3];
+      for (unsigned int c = 0; c < 3; ++c)
+        {
+          a1[c] = N2(6, c, N1(6, c, q[c]));
+          a2[c] = N2(6, 3 + c, N1(6, 3 + c, q[3 + c]));
+        }
+      cross3(a1, a2, nn);
+      const N2 len = sqrt(dot3(nn, nn));
+      for (unsigned int c = 0; c < 3; ++c)
+        nn[c] /= len;
+      double n[3], dn[3][6], ddn[3][6][6];
+      for (unsigned int c = 0; c < 3; ++c)
+        {
+          n[c] = nn[c].val().val();
+          for (unsigned int i = 0; i < 6; ++i)
+            {
+              dn[c][i] = nn[c].dx(i).val();
+              for (unsigned int j = 0; j < 6; ++j)
+                ddn[c][i][j] = nn[c].dx(i).dx(j);
+            }
+        }
+      // strains e = (eps_11, eps_22, eps_12, kappa_11, kappa_22, kappa_12)
+      // and their gradients J (6 x 15)
+      double e[6], J[6][15];
+      for (auto &row : J)
+        for (double &x : row)
+          x = 0;
+      const double *x1 = &q[0], *x2 = &q[3];
+      e[0] = 0.5 * (dot3(x1, x1) - ref.A[0]);
+      e[1] = 0.5 * (dot3(x2, x2) - ref.A[1]);
+      e[2] = 0.5 * (dot3(x1, x2) - ref.A[2]);
+      for (unsigned int c = 0; c < 3; ++c)
+        {
+          J[0][c]     = x1[c];
+          J[1][3 + c] = x2[c];
+          J[2][c]     = 0.5 * x2[c];
+          J[2][3 + c] = 0.5 * x1[c];
+        }
+      for (unsigned int k = 0; k < 3; ++k)
+        {
+          const double *xk = &q[6 + 3 * k];
+          e[3 + k]         = ref.B[k] - dot3(xk, n);
+          for (unsigned int c = 0; c < 3; ++c)
+            J[3 + k][6 + 3 * k + c] = -n[c];
+          for (unsigned int i = 0; i < 6; ++i)
+            {
+              double s = 0;
+              for (unsigned int c = 0; c < 3; ++c)
+                s += xk[c] * dn[c][i];
+              J[3 + k][i] = -s;
+            }
+        }
+      // the quadratic form s:C:s = s^T Q s of covariant components
+      const double mu = m.young / (2 * (1 + m.poisson));
+      const double lb = m.young * m.poisson / (1 - m.poisson * m.poisson);
+      // Q = 1/2 the Hessian of the quadratic form (exact: nested AD in
+      // three variables)
+      double Q[3][3];
+      {
+        using C1 = Sacado::Fad::SFad<double, 3>;
+        using C2 = Sacado::Fad::SFad<C1, 3>;
+        C2 u[3];
+        for (unsigned int k = 0; k < 3; ++k)
+          u[k] = C2(3, k, C1(3, k, 0.0));
+        const C2 c = contract(ref.Ai, u, lb, mu);
+        for (unsigned int a = 0; a < 3; ++a)
+          for (unsigned int b = 0; b < 3; ++b)
+            Q[a][b] = 0.5 * c.dx(a).dx(b);
+      }
+      const double h = m.thickness;
+      // psi = 1/2 h eps^T Q eps + h^3/24 kappa^T Q kappa: weights of the
+      // membrane and bending parts, s = dpsi/de
+      const double wm = h, wb = h * h * h / 12.0;
+      double       s[6];
+      for (unsigned int i = 0; i < 3; ++i)
+        {
+          s[i]     = 0;
+          s[3 + i] = 0;
+          for (unsigned int j = 0; j < 3; ++j)
+            {
+              s[i] += wm * Q[i][j] * e[j];
+              s[3 + i] += wb * Q[i][j] * e[3 + j];
+            }
+        }
+      psi = 0;
+      for (unsigned int i = 0; i < 6; ++i)
+        psi += 0.5 * s[i] * e[i];
+      for (unsigned int a = 0; a < 15; ++a)
+        {
+          g[a] = 0;
+          for (unsigned int i = 0; i < 6; ++i)
+            g[a] += s[i] * J[i][a];
+        }
+      if (!with_hessian)
+        return;
+      // H = J^T D J + sum_i s_i d2e_i
+      double DJ[6][15];
+      for (unsigned int i = 0; i < 6; ++i)
+        for (unsigned int a = 0; a < 15; ++a)
+          {
+            double             t = 0;
+            const double       w = i < 3 ? wm : wb;
+            const unsigned int o = i < 3 ? 0 : 3;
+            for (unsigned int j = 0; j < 3; ++j)
+              t += w * Q[i - o][j] * J[o + j][a];
+            DJ[i][a] = t;
+          }
+      for (unsigned int a = 0; a < 15; ++a)
+        for (unsigned int b = 0; b < 15; ++b)
+          {
+            double t = 0;
+            for (unsigned int i = 0; i < 6; ++i)
+              t += J[i][a] * DJ[i][b];
+            H[a][b] = t;
+          }
+      // second derivatives of the membrane strains (constant)
+      for (unsigned int c = 0; c < 3; ++c)
+        {
+          H[c][c] += s[0];
+          H[3 + c][3 + c] += s[1];
+          H[c][3 + c] += 0.5 * s[2];
+          H[3 + c][c] += 0.5 * s[2];
+        }
+      // of kappa_k = B_k - x_k . n(a1, a2)
+      for (unsigned int k = 0; k < 3; ++k)
+        {
+          const double  sk = s[3 + k];
+          const double *xk = &q[6 + 3 * k];
+          for (unsigned int i = 0; i < 6; ++i)
+            {
+              for (unsigned int j = 0; j < 6; ++j)
+                {
+                  double t = 0;
+                  for (unsigned int c = 0; c < 3; ++c)
+                    t += xk[c] * ddn[c][i][j];
+                  H[i][j] -= sk * t;
+                }
+              for (unsigned int c = 0; c < 3; ++c)
+                {
+                  H[6 + 3 * k + c][i] -= sk * dn[c][i];
+                  H[i][6 + 3 * k + c] -= sk * dn[c][i];
+                }
+            }
+        }
+    }
+  } // namespace shell
+} // namespace valvefsi

@@ -50,7 +50,14 @@ namespace valvefsi
             {
               const auto   q = model.current_q(e, p, u);
               const double w = p.weight * p.reference.area;
-              if (K)
+              if (material.model == ShellMaterial::Model::st_venant_kirchhoff)
+                {
+                  double psi;
+                  st_venant_kirchhoff_derivatives(
+                    material, p.reference, q, psi, g, H, K != nullptr);
+                  energy += w * psi;
+                }
+              else if (K)
                 {
                   for (unsigned int i = 0; i < 15; ++i)
                     qs[i] = ADSecond(15, i, ADFirst(15, i, q[i]));

@@ -3,13 +3,17 @@
 // at a random large displacement of a doubly curved cubic patch, for the
 // St. Venant-Kirchhoff and Lee-Sacks energies, the follower pressure and the
 // edge moment. Also: the internal force is the gradient of the strain
-// energy (finite differences of the energy). Tolerance 1e-6 relative.
+// energy (finite differences of the energy), tolerance 1e-6 relative; and
+// the hand-coded St. Venant-Kirchhoff gradient and Hessian equal the nested
+// automatic differentiation of the energy density to 1e-10 at every Gauss
+// point of the deformed patch.
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 
 #include <valvefsi/shell/patch_generators.h>
+#include <valvefsi/shell/shell_ad.h>
 #include <valvefsi/shell/shell_assembly.h>
 #include <valvefsi/shell/shell_model.h>
 
@@ -127,6 +131,49 @@ main()
             }
         }
     }
+  {
+    ShellMaterial m;
+    m.young      = 1e3;
+    m.poisson    = 0.3;
+    m.thickness  = 0.02;
+    double max_g = 0, max_h = 0;
+    for (const auto &e : model.elements())
+      for (const auto &p : e.points)
+        {
+          const auto               q = model.current_q(e, p, u);
+          std::array<ADSecond, 15> qs;
+          for (unsigned int i = 0; i < 15; ++i)
+            qs[i] = ADSecond(15, i, ADFirst(15, i, q[i]));
+          const ADSecond psi = strain_energy_density(m, p.reference, qs);
+          double         val, g[15], H[15][15];
+          st_venant_kirchhoff_derivatives(m, p.reference, q, val, g, H, true);
+          double gs = 0, hs = 0;
+          for (unsigned int i = 0; i < 15; ++i)
+            {
+              gs = std::max(gs, std::abs(psi.dx(i).val()));
+              for (unsigned int j = 0; j < 15; ++j)
+                hs = std::max(hs, std::abs(psi.dx(i).dx(j)));
+            }
+          for (unsigned int i = 0; i < 15; ++i)
+            {
+              max_g = std::max(max_g, std::abs(g[i] - psi.dx(i).val()) / gs);
+              for (unsigned int j = 0; j < 15; ++j)
+                max_h =
+                  std::max(max_h, std::abs(H[i][j] - psi.dx(i).dx(j)) / hs);
+            }
+          max_g = std::max(max_g,
+                           std::abs(val - psi.val().val()) /
+                             std::abs(psi.val().val()));
+        }
+    std::cout << "hand-coded St. Venant-Kirchhoff against AD: gradient "
+              << max_g << ", Hessian " << max_h << std::endl;
+    if (!(max_g <= 1e-10 && max_h <= 1e-10))
+      {
+        std::cout << "FAIL hand-coded St. Venant-Kirchhoff derivatives"
+                  << std::endl;
+        ok = false;
+      }
+  }
   std::cout << (ok ? "PASSED" : "FAILED") << std::endl;
   return ok ? 0 : 1;
 }

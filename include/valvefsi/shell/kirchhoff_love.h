@@ -67,6 +67,21 @@ namespace valvefsi
                           const std::array<Number, 15> &q);
 
     /**
+     * The St. Venant-Kirchhoff density with its gradient and (optionally)
+     * Hessian with respect to q, by the chain rule through the six strains
+     * (the same values as strain_energy_density differentiated by AD, about
+     * ten times cheaper).
+     */
+    void
+    st_venant_kirchhoff_derivatives(const ShellMaterial          &material,
+                                    const ReferencePoint         &reference,
+                                    const std::array<double, 15> &q,
+                                    double                       &psi,
+                                    double                        g[15],
+                                    double                        H[15][15],
+                                    const bool                    with_hessian);
+
+    /**
      * Membrane strain eps_ab and curvature change kappa_ab (covariant,
      * components 11, 22, 12) of the current state @p q; the Green-Lagrange
      * strain at xi3 through the thickness is eps + xi3 kappa.
