@@ -35,7 +35,7 @@ valvefsi_test(NAME shell/pinched-hemisphere LABEL quick COMMAND ${SHELL_TOOL}
 # = (0.563, 3.015), (1.604, 4.933), (2.541, 6.031), (3.286, 6.698), 1.5 %.
 valvefsi_test(NAME shell/sze-cantilever LABEL quick COMMAND ${SCENE_TOOL}
   --prm ${PRM}/shell-sze-cantilever.prm --output-dir ${OUT}/shell-sze
-  --set Output/Format=none
+  --expect-file shell.pvd --expect-file shell-00004.vtu
   --check "A_ux:-0.563:0.015:rel:at=0.25" --check "A_uz:3.015:0.015:rel:at=0.25"
   --check "A_ux:-1.604:0.015:rel:at=0.5" --check "A_uz:4.933:0.015:rel:at=0.5"
   --check "A_ux:-2.541:0.015:rel:at=0.75" --check "A_uz:6.031:0.015:rel:at=0.75"
@@ -123,3 +123,37 @@ valvefsi_test(NAME mpi/shell-contact-np2 LABEL quick NP 2 COMMAND
 valvefsi_test(NAME input/shell-bad-input LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/shell_bad_input.py --exe ${EXE}
   --prm ${PRM}/shell-sze-cantilever.prm)
+
+# --- Multi-patch joints ----------------------------------------------------
+# The Sze cantilever as two merged patches with a smooth joint at x = 5
+# (prm/data/two-strips.patch, 16 x 2 elements each) spans the same C1 space
+# as one patch of 32 x 2: the tip agrees to 1e-9 (measured: to all 12
+# printed digits). With 'Patch joints = hinge' the joint is a mechanism and
+# the run stops as diverged.
+valvefsi_test(NAME shell/smooth-joint LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --prm ${PRM}/shell-sze-cantilever.prm --output-dir ${OUT}/shell-joint
+  --set Output/Format=none --b-prm ${TPRM}/shell-sze-two-strips.prm
+  --column A_ux:1e-9 --column A_uz:1e-9)
+# Gravity rho h g equals the same surface load (Scordelis-Lo: rho = 360,
+# h = 0.25, g = 1): 1e-12.
+valvefsi_test(NAME shell/gravity-load LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --prm ${PRM}/shell-scordelis-lo.prm --output-dir ${OUT}/shell-gravity
+  --set Output/Format=none --b-prm ${TPRM}/shell-scordelis-gravity.prm
+  --column A_ux:1e-12 --column A_uz:1e-12)
+# The quarter roof read from a tIGAr smesh file (prm/data/smesh-roof.1.txt,
+# the generator's exact NURBS written in that format) gives the generator's
+# result: 1e-12.
+valvefsi_test(NAME shell/smesh-input LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --prm ${PRM}/shell-scordelis-lo.prm --output-dir ${OUT}/shell-smesh
+  --set Output/Format=none --b-prm ${TPRM}/shell-scordelis-smesh.prm
+  --column A_ux:1e-12 --column A_uz:1e-12)
+# A hinge joint makes the two-patch cantilever a mechanism: the run must
+# stop as diverged (exit code 2) and write its last good state.
+valvefsi_test(NAME shell/hinge-joint-diverges LABEL quick COMMAND ${SCENE_TOOL}
+  --prm ${TPRM}/shell-sze-two-strips.prm --output-dir ${OUT}/shell-hinge
+  --set "Shell/Geometry/Patch joints=hinge"
+  --expect-status diverged --expect-exit-code 2
+  --expect-file shell_last_good.pvd --expect-message "did not converge")

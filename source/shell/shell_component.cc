@@ -141,9 +141,46 @@ namespace valvefsi
                            params.source == "generator" ? "Arguments" : "File",
                            e.what());
         }
-      for (auto &p : patches)
+      for (unsigned int k = 0; k < patches.size(); ++k)
         {
+          auto &p = patches[k];
           p.refine(params.elevate, params.subdivide);
+          // Kirchhoff-Love needs square-integrable second derivatives: C1
+          // inside every patch
+          for (unsigned int d = 0; d < 2; ++d)
+            {
+              const auto &kv = p.knots(d);
+              check_input(kv.degree() >= 2,
+                          "Shell/Geometry",
+                          "Degree elevation",
+                          "patch " + std::to_string(k) + " has degree " +
+                            std::to_string(kv.degree()) + " in direction " +
+                            (d == 0 ? "u" : "v") +
+                            " after refinement, but the Kirchhoff-Love shell "
+                            "needs degree 2 or more (raise it with Degree "
+                            "elevation).");
+              const auto &t = kv.knots();
+              for (unsigned int i = kv.degree() + 1;
+                   i + kv.degree() + 1 < t.size();
+                   ++i)
+                {
+                  unsigned int m = 1;
+                  while (i + m + kv.degree() + 1 < t.size() + 1 &&
+                         t[i + m] == t[i])
+                    ++m;
+                  check_input(m < kv.degree(),
+                              "Shell/Geometry",
+                              "File",
+                              "patch " + std::to_string(k) +
+                                " repeats an interior knot " +
+                                std::to_string(m) + " times in direction " +
+                                (d == 0 ? "u" : "v") +
+                                ": the surface is only C0 there, and the "
+                                "Kirchhoff-Love shell needs C1 inside a patch "
+                                "(split it into patches with smooth joints).");
+                  i += m - 1;
+                }
+            }
           shell_model.add_patch(p);
         }
       shell_model.distribute_dofs(params.merge_tolerance);

@@ -321,10 +321,71 @@ namespace valvefsi
               if (constrained[s] || tied[s] || s == m)
                 continue;
               tied[s] = true;
-              ties.emplace_back(s, m);
+              ties.push_back(Tie{s, {{m, 1.0}}});
             }
+      // smooth joints of merged patches: where the edge rows of two patches
+      // share their nodes, the next rows on both sides stay on one line
+      // with the edge row (the tangent across the joint is continuous), by
+      // u_B1 = (1 + r) u_0 - r u_A1, r = |X_B1 - X_0| / |X_A1 - X_0|
+      if (params.merge_tolerance > 0 && params.smooth_joints)
+        {
+          std::map<unsigned int, std::pair<unsigned int, unsigned int>> first;
+          for (unsigned int k = 0; k < model.n_patches(); ++k)
+            for (const Edge e : {Edge::u0, Edge::u1, Edge::v0, Edge::v1})
+              {
+                const auto row0 = model.edge_nodes(k, e, 0);
+                const auto row1 = model.edge_nodes(k, e, 1);
+                // an edge shared with an earlier patch's edge?
+                for (unsigned int k2 = 0; k2 < k; ++k2)
+                  for (const Edge e2 : {Edge::u0, Edge::u1, Edge::v0, Edge::v1})
+                    {
+                      const auto other0 = model.edge_nodes(k2, e2, 0);
+                      if (other0.size() != row0.size())
+                        continue;
+                      std::map<unsigned int, unsigned int> index;
+                      for (unsigned int i = 0; i < other0.size(); ++i)
+                        index[other0[i]] = i;
+                      bool same = true;
+                      for (const unsigned int n : row0)
+                        same = same && index.count(n) > 0;
+                      if (!same)
+                        continue;
+                      const auto other1 = model.edge_nodes(k2, e2, 1);
+                      for (unsigned int i = 0; i < row0.size(); ++i)
+                        {
+                          const unsigned int n0 = row0[i], b1 = row1[i],
+                                             a1 = other1[index[n0]];
+                          const auto  &X0       = model.reference_position(n0);
+                          const auto   da = model.reference_position(a1) - X0;
+                          const auto   db = model.reference_position(b1) - X0;
+                          const double r  = db.norm() / da.norm();
+                          check_input((db + r * da).norm() <=
+                                        1e-8 * (da.norm() + db.norm()),
+                                      "Shell/Geometry",
+                                      "Patch joints",
+                                      "the control nets of patches " +
+                                        std::to_string(k2) + " and " +
+                                        std::to_string(k) +
+                                        " do not cross their common edge in "
+                                        "straight lines, so the joint cannot "
+                                        "be smooth (use 'hinge').");
+                          for (unsigned int c = 0; c < 3; ++c)
+                            {
+                              const unsigned int sd = 3 * b1 + c;
+                              if (constrained[sd] || tied[sd])
+                                continue;
+                              tied[sd] = true;
+                              ties.push_back(
+                                Tie{sd,
+                                    {{3 * n0 + c, 1 + r}, {3 * a1 + c, -r}}});
+                            }
+                        }
+                    }
+              }
+          (void)first;
+        }
       for (const auto &t : ties)
-        constrained[t.first] = true;
+        constrained[t.slave] = true;
     }
 
 
@@ -347,10 +408,15 @@ namespace valvefsi
         }
       for (const auto &tie : ties)
         {
-          cm.add_line(tie.first);
-          cm.add_entry(tie.first, tie.second, 1.0);
+          cm.add_line(tie.slave);
+          double target = 0;
+          for (const auto &m : tie.masters)
+            {
+              cm.add_entry(tie.slave, m.first, m.second);
+              target += m.second * u[m.first];
+            }
           if (!homogeneous)
-            cm.set_inhomogeneity(tie.first, u[tie.second] - u[tie.first]);
+            cm.set_inhomogeneity(tie.slave, target - u[tie.slave]);
         }
       cm.close();
     }

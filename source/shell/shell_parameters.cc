@@ -97,6 +97,15 @@ namespace valvefsi
           "Control points of different patches closer than this become one "
           "node (C0 joints of patches whose edges meet); 0: patches are "
           "independent.");
+        prm.declare_entry(
+          "Patch joints",
+          "smooth",
+          Selection("smooth|hinge"),
+          "Merged patches: 'smooth' keeps the tangent across a shared edge "
+          "continuous (the next control-point rows on both sides stay on a "
+          "line with the edge row; the nets must cross the edge straight), "
+          "so that bending moments pass the joint; 'hinge' joins the "
+          "displacements only (C0).");
         prm.declare_entry("Extra quadrature points",
                           "0",
                           Integer(0),
@@ -344,6 +353,7 @@ namespace valvefsi
                       "Subdivisions",
                       "must be at least 1.");
         merge_tolerance   = prm.get_double("Merge tolerance");
+        smooth_joints     = prm.get("Patch joints") == "smooth";
         extra_quadrature  = prm.get_integer("Extra quadrature points");
         patch_output_file = prm.get("Write patches");
         check_input(source == "generator" || !file.empty(),

@@ -189,6 +189,29 @@ main()
   expect(max_pu <= 1e-14, "rational partition of unity");
   expect(max_fd <= 1e-5, "rational derivatives against finite differences");
 
+  // the other generators are exact too: annulus radii and cylinder radius
+  {
+    NurbsPatch ann = generators::annulus(0.5, 2.0, 10, 130);
+    ann.refine({{1, 1}}, {{4, 3}});
+    NurbsPatch cyl = generators::cylinder_sector(3.0, 2.0, -50, 70);
+    cyl.refine({{1, 1}}, {{3, 2}});
+    double max_ann = 0, max_cyl = 0;
+    for (unsigned int n = 0; n < 200; ++n)
+      {
+        const double u = uni(gen), v = uni(gen);
+        const auto   x = ann.point(u, v);
+        // v runs linearly in r from 0.5 to 2 (radial control points)
+        max_ann =
+          std::max(max_ann, std::abs(std::hypot(x[0], x[1]) - (0.5 + 1.5 * v)));
+        const auto y = cyl.point(u, v);
+        max_cyl = std::max(max_cyl, std::abs(std::hypot(y[0], y[2]) - 3.0));
+      }
+    std::cout << "annulus radius error " << max_ann << ", cylinder " << max_cyl
+              << std::endl;
+    expect(max_ann <= 1e-12, "the annulus generator is exact");
+    expect(max_cyl <= 1e-12, "the cylinder sector generator is exact");
+  }
+
   // 3. patch file round trip and a tIGAr smesh file
   {
     std::ostringstream out;

@@ -6,6 +6,7 @@ by --column COLUMN:TOL (or all columns with --all TOL).
 
   --a "--np 1" --a-set ENTRY=VALUE ...   settings of run A
   --b "--np 2" --b-set ENTRY=VALUE ...   settings of run B
+  --b-prm FILE                           run B on another scene file
 """
 import argparse
 import os
@@ -30,12 +31,14 @@ def main():
     p.add_argument("--column", action="append", default=[])
     p.add_argument("--all", type=float)
     p.add_argument("--floor", type=float, default=1e-12)
+    p.add_argument("--b-prm")
     a = p.parse_args()
 
     rows = []
-    for tag, np_, sets in (("a", a.a_np, a.a_set), ("b", a.b_np, a.b_set)):
+    for tag, np_, sets, prm in (("a", a.a_np, a.a_set, a.prm),
+                                ("b", a.b_np, a.b_set, a.b_prm or a.prm)):
         out = os.path.join(a.output_dir, tag)
-        rc = run_scene(a.exe, a.prm, a.set + sets, out, np_, a.mpiexec)
+        rc = run_scene(a.exe, prm, a.set + sets, out, np_, a.mpiexec)
         if rc != 0:
             print("FAIL: run %s exited with %d" % (tag, rc))
             sys.exit(1)

@@ -98,8 +98,13 @@ namespace valvefsi
 
       std::vector<bool>                              constrained;
       std::map<dealii::types::global_dof_index, int> dof_expression;
-      std::vector<std::pair<unsigned int, unsigned int>>
-                                                  ties; ///< slave, master
+      /// u_slave = sum c u_master (symmetry rows, smooth patch joints)
+      struct Tie
+      {
+        unsigned int                                 slave;
+        std::vector<std::pair<unsigned int, double>> masters;
+      };
+      std::vector<Tie>                            ties;
       std::vector<std::unique_ptr<Expression<3>>> expressions;
     };
 

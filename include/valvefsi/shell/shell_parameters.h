@@ -31,6 +31,7 @@ namespace valvefsi
       std::array<unsigned int, 2> elevate{{0, 0}};
       std::array<unsigned int, 2> subdivide{{1, 1}};
       double                      merge_tolerance  = 0;
+      bool                        smooth_joints    = true;
       unsigned int                extra_quadrature = 0;
       std::string                 patch_output_file;
 
