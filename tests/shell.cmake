@@ -42,13 +42,18 @@ valvefsi_test(NAME shell/sze-cantilever LABEL quick COMMAND ${SCENE_TOOL}
   --check "A_ux:-3.286:0.015:rel:at=1" --check "A_uz:6.698:0.015:rel:at=1")
 # Roll-up by an end moment: exact tip -U = L (1 - sin th / th),
 # W = L (1 - cos th)/th, th = 2 pi t, L = 12, within 1 % at th = pi/2, pi,
-# 2 pi (at 2 pi, W = 0: |W| <= 0.01 L).
+# 2 pi (at 2 pi, W = 0: |W| <= 0.01 L). The maximum in-plane principal
+# strain on the stretched face is h/2 times the curvature th/L (1 %;
+# measured +0.76 % at 2 pi, -0.09 % with cubics).
 valvefsi_test(NAME shell/roll-up LABEL quick COMMAND ${SCENE_TOOL}
   --prm ${PRM}/shell-roll-up.prm --output-dir ${OUT}/shell-roll
   --set Output/Format=none
   --check "A_ux:-4.360563:0.01:rel:at=0.25" --check "A_uz:7.639437:0.01:rel:at=0.25"
   --check "A_ux:-12:0.01:rel:at=0.5" --check "A_uz:7.639437:0.01:rel:at=0.5"
-  --check "A_ux:-12:0.01:rel:at=1" --check "A_uz:0:0.12:abs:at=1")
+  --check "A_ux:-12:0.01:rel:at=1" --check "A_uz:0:0.12:abs:at=1"
+  --check "shell_mipe_bottom:0.00654498:0.01:rel:at=0.25"
+  --check "shell_mipe_bottom:0.01308997:0.01:rel:at=0.5"
+  --check "shell_mipe_bottom:0.02617994:0.01:rel:at=1")
 # Pinched hemisphere, P_max = 400: radial displacements of the outward- and
 # inward-loaded points at P/P_max = 0.25, 0.5, 0.75, 1: (2.596, 3.833),
 # (3.406, 5.902), (3.816, 7.234), (4.067, 8.178), 3 %.
@@ -80,11 +85,13 @@ valvefsi_test(NAME shell/plate-energy LABEL quick COMMAND ${SCENE_TOOL}
 # c2 = 38.6, h = 0.01; lambda = 1 + 0.3 t. Uniaxial: I1 = l^2 + 2/l,
 # P11 = 2 psi' (l - l^-2), lateral stretch l^-1/2; equibiaxial:
 # I1 = 2 l^2 + l^-4, P11 = 2 psi' (l - l^-5) with l = 1 + 0.15 t. Reaction
-# = P11 h, 1e-8.
+# = P11 h, 1e-8. The uniaxial case also checks the maximum in-plane
+# principal Green-Lagrange strain (l^2 - 1)/2.
 valvefsi_test(NAME shell/lee-sacks-uniaxial LABEL quick COMMAND ${SCENE_TOOL}
   --prm ${PRM}/shell-lee-sacks-stretch.prm --output-dir ${OUT}/shell-ls-uni
   --relation "right_Rx|2*(33.8+13.2*38.6*((1+0.3*t)**2+2/(1+0.3*t)-3)*exp(38.6*((1+0.3*t)**2+2/(1+0.3*t)-3)**2))*((1+0.3*t)-(1+0.3*t)**-2)*0.01|1e-8"
-  --relation "C_uy|(1+0.3*t)**-0.5-1|1e-8")
+  --relation "C_uy|(1+0.3*t)**-0.5-1|1e-8"
+  --relation "shell_mipe_top|0.5*((1+0.3*t)**2-1)|1e-8")
 valvefsi_test(NAME shell/lee-sacks-equibiaxial LABEL quick COMMAND ${SCENE_TOOL}
   --prm ${PRM}/shell-lee-sacks-stretch.prm --output-dir ${OUT}/shell-ls-bi
   --set "Shell/Boundary conditions/Fixed components=0:u0:xz | 0:v0:yz"
