@@ -33,7 +33,7 @@ PEER = [("cubic", 16, 1083, 0.300584, 5.9), ("cubic", 32, 3675, 0.3005923, 15.0)
 def scordelis(quick):
     rows, points = [], {}
     cases = []
-    for deg, elev in (("quadratic", "0, 1"), ("cubic", "1, 2")):
+    for deg, elev in (("quadratic", "0, 1"), ("cubic", "1, 2"), ("quartic", "2, 3")):
         for n in ([4, 8, 16] if quick else [4, 8, 16, 32]):
             cases.append(("quarter", deg, elev, n))
     for n in ([8, 16] if quick else [8, 16, 32]):
@@ -58,7 +58,8 @@ def scordelis(quick):
         rows.append([model, deg, "%d x %d" % (n, n), info["dofs"]["total"],
                      "%.7f" % w, "%.2e" % err, "%.2e" % err_peer,
                      "%.3f" % wall, "%.3f" % bc.phase(info, "shell assembly"),
-                     "%.3f" % bc.phase(info, "shell solve")])
+                     "%.3f" % bc.phase(info, "shell solve"),
+                     "%.0f" % info.get("peak_memory_MB_per_rank_max", 0)])
         points.setdefault("%s %s" % (model, deg), []).append((wall, max(err_peer, 1e-8)))
     return rows, points
 
@@ -66,8 +67,8 @@ def scordelis(quick):
 def rollup(quick):
     rows, points = [], {}
     L = 12.0
-    for deg, elev in (("quadratic", "1"), ("cubic", "2")):
-        for n in ([16, 32] if quick else [16, 32, 64]):
+    for deg, elev in (("quadratic", "1"), ("cubic", "2"), ("quartic", "3")):
+        for n in ([16, 32] if quick else [8, 16, 32, 64]):
             sets = ["Shell/Geometry/Degree elevation=" + elev,
                     "Shell/Geometry/Subdivisions=%d, 1" % n]
             info, csv_rows, walls = bc.run_median(
@@ -124,7 +125,8 @@ def main():
            "Wall time of the whole run (setup, assembly, direct solve, output "
            "of functionals).\n",
            bc.table(["model", "degree", "elements", "DoFs", "w", "error vs 0.3006",
-                     "error vs 0.3005924", "wall [s]", "assembly [s]", "solve [s]"],
+                     "error vs 0.3005924", "wall [s]", "assembly [s]", "solve [s]",
+                     "peak memory [MB]"],
                     sl_rows),
            "\nThe peer (ShNAPr, legacy FEniCS, serial, same kind of machine):\n",
            bc.table(["degree", "full roof elements", "DoFs", "w", "wall [s]"],

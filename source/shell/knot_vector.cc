@@ -1,3 +1,5 @@
+#include <deal.II/base/exceptions.h>
+
 #include <valvefsi/shell/knot_vector.h>
 
 #include <algorithm>
@@ -13,9 +15,10 @@ namespace valvefsi
       : p(degree)
       , t(knots)
     {
-      if (p < 1)
-        throw std::invalid_argument("The degree of a knot vector must be at "
-                                    "least 1.");
+      if (p < 1 || p > max_degree)
+        throw std::invalid_argument("The degree of a knot vector must be "
+                                    "between 1 and " +
+                                    std::to_string(max_degree) + ".");
       if (t.size() < 2 * (p + 1))
         throw std::invalid_argument(
           "A knot vector of degree " + std::to_string(p) + " needs at least " +
@@ -90,9 +93,11 @@ namespace valvefsi
                          std::vector<std::vector<double>> &ders) const
     {
       const unsigned int i = span;
-      // Piegl & Tiller A2.3
-      std::vector<std::vector<double>> ndu(p + 1, std::vector<double>(p + 1));
-      std::vector<double>              left(p + 1), right(p + 1);
+      Assert(p <= max_degree, dealii::ExcInternalError());
+      // Piegl & Tiller A2.3, on the stack (this is called in the contact
+      // search's projections, so it must not allocate)
+      double ndu[max_degree + 1][max_degree + 1];
+      double left[max_degree + 1], right[max_degree + 1];
       ndu[0][0] = 1.0;
       for (unsigned int j = 1; j <= p; ++j)
         {
@@ -109,10 +114,16 @@ namespace valvefsi
           ndu[j][j] = saved;
         }
       const unsigned int nd = std::min(n_derivatives, p);
-      ders.assign(n_derivatives + 1, std::vector<double>(p + 1, 0.0));
+      if (ders.size() != n_derivatives + 1)
+        ders.resize(n_derivatives + 1);
+      for (auto &row : ders)
+        {
+          row.resize(p + 1);
+          std::fill(row.begin(), row.end(), 0.0);
+        }
       for (unsigned int j = 0; j <= p; ++j)
         ders[0][j] = ndu[j][p];
-      std::vector<std::vector<double>> a(2, std::vector<double>(p + 1));
+      double a[2][max_degree + 1];
       for (int r = 0; r <= static_cast<int>(p); ++r)
         {
           int s1 = 0, s2 = 1;

@@ -149,7 +149,7 @@ namespace valvefsi
               for (double z = std::floor(b[2] / h) * h; z <= b[5]; z += h)
                 grid[key(x + 0.5 * h, y + 0.5 * h, z + 0.5 * h)].push_back(e);
         }
-      std::vector<unsigned int> candidates;
+      std::vector<std::pair<double, unsigned int>> candidate_list;
       for (unsigned int ea = 0; ea < elements.size(); ++ea)
         for (unsigned int qa = 0; qa < elements[ea].points.size(); ++qa)
           {
@@ -158,8 +158,11 @@ namespace valvefsi
             const auto it = grid.find(key(x[0], x[1], x[2]));
             if (it == grid.end())
               continue;
-            // the closest point on each other patch
-            std::map<unsigned int, Pair> best;
+            // the closest point on each other patch: candidates by the
+            // distance to their control-point box (a lower bound of the
+            // distance to the element, convex hull property), projected in
+            // that order until the bound exceeds the best distance found
+            candidate_list.clear();
             for (const unsigned int eb : it->second)
               {
                 if (elements[eb].patch == elements[ea].patch)
@@ -168,26 +171,44 @@ namespace valvefsi
                 if (x[0] < b[0] || x[0] > b[3] || x[1] < b[1] || x[1] > b[4] ||
                     x[2] < b[2] || x[2] > b[5])
                   continue;
+                double dd = 0;
+                for (unsigned int c = 0; c < 3; ++c)
+                  {
+                    const double lo = b[c] + search_distance,
+                                 hi = b[3 + c] - search_distance;
+                    const double g  = std::max({lo - x[c], 0.0, x[c] - hi});
+                    dd += g * g;
+                  }
+                candidate_list.emplace_back(std::sqrt(dd), eb);
+              }
+            std::sort(candidate_list.begin(), candidate_list.end());
+            std::map<unsigned int, Pair>   best;
+            std::map<unsigned int, double> best_d;
+            for (const auto &cand : candidate_list)
+              {
+                const unsigned int eb    = cand.second;
+                const unsigned int patch = elements[eb].patch;
+                const auto         bd    = best_d.find(patch);
+                if (bd != best_d.end() && cand.first >= bd->second)
+                  continue;
                 std::array<double, 2> uv;
                 std::array<double, 3> normal;
                 dealii::Point<3>      xb;
-                const double          d     = project(x, eb, U, uv, xb, normal);
-                auto                  found = best.find(elements[eb].patch);
-                if (found == best.end() || d < std::abs(found->second.distance))
-                  {
-                    double s = 0;
-                    for (unsigned int c = 0; c < 3; ++c)
-                      s += (x[c] - xb[c]) * normal[c];
-                    // only orthogonal projections: a closest point on the
-                    // free boundary of B with the point beside the edge
-                    // (not over the surface) is no contact
-                    const double tangential =
-                      std::sqrt(std::max(0.0, d * d - s * s));
-                    if (tangential > 0.25 * r_c)
-                      continue;
-                    Pair p{ea, qa, eb, uv, normal, s, 0};
-                    best[elements[eb].patch] = p;
-                  }
+                const double          d = project(x, eb, U, uv, xb, normal);
+                if (bd != best_d.end() && d >= bd->second)
+                  continue;
+                double s = 0;
+                for (unsigned int c = 0; c < 3; ++c)
+                  s += (x[c] - xb[c]) * normal[c];
+                // only orthogonal projections: a closest point on the free
+                // boundary of B with the point beside the edge (not over the
+                // surface) is no contact
+                const double tangential =
+                  std::sqrt(std::max(0.0, d * d - s * s));
+                if (tangential > 0.25 * r_c)
+                  continue;
+                best[patch]   = Pair{ea, qa, eb, uv, normal, s, 0};
+                best_d[patch] = d;
               }
             for (auto &b : best)
               {

@@ -21,6 +21,9 @@ namespace valvefsi
     class KnotVector
     {
     public:
+      /// The highest degree supported.
+      static constexpr unsigned int max_degree = 10;
+
       KnotVector() = default;
 
       /// Throws std::invalid_argument (with a full sentence) for knots that
