@@ -1,7 +1,6 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/numerics/matrix_tools.h>
 
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/shell/patch_generators.h>
@@ -433,7 +432,6 @@ namespace valvefsi
       SolveReport            report;
       const unsigned int     n = u.size();
       const double           t = target.step ? target.step->t_new : target.time;
-      const auto             bc = constraints->values(t, target.load_factor);
       dealii::Vector<double> du(n), rhs(n);
       for (unsigned int it = 0; it <= params.max_iterations; ++it)
         {
@@ -461,7 +459,6 @@ namespace valvefsi
             if (increment.is_inhomogeneously_constrained(i))
               violation =
                 std::max(violation, std::abs(increment.get_inhomogeneity(i)));
-          (void)bc;
           if (it == 0)
             report.initial_residual = norm;
           report.final_residual = norm;

@@ -329,7 +329,6 @@ namespace valvefsi
       // u_B1 = (1 + r) u_0 - r u_A1, r = |X_B1 - X_0| / |X_A1 - X_0|
       if (params.merge_tolerance > 0 && params.smooth_joints)
         {
-          std::map<unsigned int, std::pair<unsigned int, unsigned int>> first;
           for (unsigned int k = 0; k < model.n_patches(); ++k)
             for (const Edge e : {Edge::u0, Edge::u1, Edge::v0, Edge::v1})
               {
@@ -382,7 +381,6 @@ namespace valvefsi
                         }
                     }
               }
-          (void)first;
         }
       for (const auto &t : ties)
         constrained[t.slave] = true;

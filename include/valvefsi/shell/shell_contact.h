@@ -64,8 +64,7 @@ namespace valvefsi
       const std::vector<dealii::Tensor<1, 3>> &
       patch_forces() const
       {
-        forces_out = forces;
-        return forces_out;
+        return forces;
       }
 
       /// Smallest signed distance between a point and another patch among
@@ -118,10 +117,9 @@ namespace valvefsi
                                         sides; ///< (global point, patch)
       std::vector<unsigned int>         point_offset;
       std::vector<dealii::Tensor<1, 3>> forces;
-      mutable std::vector<dealii::Tensor<1, 3>> forces_out;
-      double                                    smallest       = 1e300;
-      unsigned int                              active_count   = 0;
-      double                                    time_searching = 0;
+      double                            smallest       = 1e300;
+      unsigned int                      active_count   = 0;
+      double                            time_searching = 0;
     };
   } // namespace shell
 } // namespace valvefsi

@@ -64,11 +64,10 @@ namespace valvefsi
       std::string initial_velocity     = "0; 0; 0";
 
       // Contact
-      bool        contact          = false;
-      double      contact_penalty  = 1e3;
-      double      contact_distance = 0.01;
-      double      contact_search   = 2;
-      std::string contact_pairs    = "all";
+      bool   contact          = false;
+      double contact_penalty  = 1e3;
+      double contact_distance = 0.01;
+      double contact_search   = 2;
 
       // Output
       std::string  points, reactions;
