@@ -39,6 +39,10 @@ namespace valvefsi
             std::to_string(p + 1) + " times.");
       if (!(t.back() > t.front()))
         throw std::invalid_argument("The knot vector spans an empty interval.");
+      if (!(t[p + 1] > t[0]) || !(t[t.size() - p - 2] < t.back()))
+        throw std::invalid_argument(
+          "The first and last knots must be repeated exactly degree + 1 = " +
+          std::to_string(p + 1) + " times (an open knot vector).");
       // interior multiplicity at most p
       unsigned int i = p + 1;
       while (i < t.size() - p - 1)

@@ -1,5 +1,6 @@
 #include <valvefsi/shell/patch_io.h>
 
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -91,22 +92,30 @@ namespace valvefsi
         std::getline(in, rest);
         return rest;
       };
+      // the line number of item k (or of the last line, past the end)
+      auto line_of = [&](const std::size_t i) {
+        return i < lines.size() ? lines[i].first :
+                                  (lines.empty() ? 0 : lines.back().first);
+      };
       while (k < lines.size())
         {
           std::string name = expect("patch");
           name.erase(0, name.find_first_not_of(" \t"));
           ++k;
-          const auto deg = numbers(expect("degrees"), filename, lines[k].first);
-          if (deg.size() != 2)
-            throw std::invalid_argument(where(filename, lines[k].first) +
-                                        "'degrees' needs two integers.");
+          const std::string deg_text = expect("degrees");
+          const auto        deg      = numbers(deg_text, filename, line_of(k));
+          if (deg.size() != 2 || deg[0] != std::floor(deg[0]) ||
+              deg[1] != std::floor(deg[1]) || deg[0] < 1 || deg[1] < 1)
+            throw std::invalid_argument(where(filename, line_of(k)) +
+                                        "'degrees' needs two integers of at "
+                                        "least 1.");
           ++k;
           std::array<KnotVector, 2> kv;
           for (unsigned int d = 0; d < 2; ++d)
             {
-              const unsigned int line = lines[k].first;
-              const auto         knots =
-                numbers(expect(d == 0 ? "knots_u" : "knots_v"), filename, line);
+              const std::string  text  = expect(d == 0 ? "knots_u" : "knots_v");
+              const unsigned int line  = line_of(k);
+              const auto         knots = numbers(text, filename, line);
               try
                 {
                   kv[d] = KnotVector(static_cast<unsigned int>(deg[d]), knots);
@@ -117,8 +126,9 @@ namespace valvefsi
                 }
               ++k;
             }
-          const unsigned int cline = lines[k].first;
-          const auto n = numbers(expect("control_points"), filename, cline);
+          const std::string  ctext = expect("control_points");
+          const unsigned int cline = line_of(k);
+          const auto         n     = numbers(ctext, filename, cline);
           ++k;
           if (n.size() != 2 || n[0] != kv[0].n_functions() ||
               n[1] != kv[1].n_functions())
@@ -176,10 +186,12 @@ namespace valvefsi
                                     "the space dimension must be 3.");
       const auto deg = numbers(lines[1].second, filename, lines[1].first);
       const auto n   = numbers(lines[2].second, filename, lines[2].first);
-      if (deg.size() != 2 || n.size() != 2)
+      if (deg.size() != 2 || n.size() != 2 || deg[0] < 1 || deg[1] < 1 ||
+          deg[0] != std::floor(deg[0]) || deg[1] != std::floor(deg[1]))
         throw std::invalid_argument(where(filename, lines[1].first) +
-                                    "a surface patch needs two degrees and "
-                                    "two control-point counts.");
+                                    "a surface patch needs two integer degrees "
+                                    "of at least 1 and two control-point "
+                                    "counts.");
       std::array<KnotVector, 2> kv;
       for (unsigned int d = 0; d < 2; ++d)
         {

@@ -294,14 +294,27 @@ namespace valvefsi
 
     namespace
     {
-      // signed angle from t_old to t about the axis, added to phi_old
+      // signed angle from t_old to t about the axis, added to phi_old:
+      // both vectors projected onto the plane normal to the axis, so that
+      // an axial component (a skewed net, shear, twist) does not enter
       template <typename Number>
       Number
       accumulated_angle(const std::array<double, 3> &axis,
-                        const std::array<double, 3> &t_old,
+                        const std::array<double, 3> &t_old_in,
                         const double                 phi_old,
-                        const Number                 t[3])
+                        const Number                 t_in[3])
       {
+        const double a_old =
+          axis[0] * t_old_in[0] + axis[1] * t_old_in[1] + axis[2] * t_old_in[2];
+        const Number a_new =
+          axis[0] * t_in[0] + axis[1] * t_in[1] + axis[2] * t_in[2];
+        double t_old[3];
+        Number t[3];
+        for (unsigned int c = 0; c < 3; ++c)
+          {
+            t_old[c] = t_old_in[c] - a_old * axis[c];
+            t[c]     = t_in[c] - a_new * axis[c];
+          }
         Number cr[3];
         cr[0]          = t_old[1] * t[2] - t_old[2] * t[1];
         cr[1]          = t_old[2] * t[0] - t_old[0] * t[2];

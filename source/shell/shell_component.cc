@@ -54,7 +54,11 @@ namespace valvefsi
             auto name  = item.substr(0, eq);
             name       = name.substr(0, name.find_last_not_of(" \t") + 1);
             auto where = item.substr(eq + 1);
-            where      = where.substr(where.find_first_not_of(" \t"));
+            check_input(where.find_first_not_of(" \t") != std::string::npos,
+                        "Shell/Output",
+                        "Points",
+                        "the item '" + item + "' names no point.");
+            where = where.substr(where.find_first_not_of(" \t"));
             const auto loc =
               parse_location(where, model, "Shell/Output", "Points", true);
             check_input(loc.kind != Location::Kind::edge,
@@ -143,7 +147,14 @@ namespace valvefsi
       for (unsigned int k = 0; k < patches.size(); ++k)
         {
           auto &p = patches[k];
-          p.refine(params.elevate, params.subdivide);
+          try
+            {
+              p.refine(params.elevate, params.subdivide);
+            }
+          catch (const std::invalid_argument &e)
+            {
+              throw InputError("Shell/Geometry", "Degree elevation", e.what());
+            }
           // Kirchhoff-Love needs square-integrable second derivatives: C1
           // inside every patch
           for (unsigned int d = 0; d < 2; ++d)
@@ -216,7 +227,11 @@ namespace valvefsi
                       "the item '" + item +
                         "' needs the form 'name = k:edge'.");
           auto where = item.substr(eq + 1);
-          where      = where.substr(where.find_first_not_of(" \t"));
+          check_input(where.find_first_not_of(" \t") != std::string::npos,
+                      "Shell/Output",
+                      "Reactions",
+                      "the item '" + item + "' names no location.");
+          where = where.substr(where.find_first_not_of(" \t"));
           parse_location(
             where, shell_model, "Shell/Output", "Reactions", false);
         }
@@ -323,7 +338,10 @@ namespace valvefsi
                 v[3 * n + c] = val[c];
             }
         }
-      for (const auto &c : constraints->values(t0, 1.0))
+      // a steady scene ramps prescribed displacements with its load steps
+      const double start_factor =
+        context.time.mode == TimeParameters::Mode::steady ? 0.0 : 1.0;
+      for (const auto &c : constraints->values(t0, start_factor))
         u[c.first] = c.second;
       a = 0;
       if (contact)
@@ -489,8 +507,23 @@ namespace valvefsi
           du = 0;
           increment.condense(tangent, rhs);
           dealii::Timer timer;
-          direct.initialize(tangent);
-          direct.vmult(du, rhs);
+          try
+            {
+              direct.initialize(tangent);
+              direct.vmult(du, rhs);
+            }
+          catch (const std::exception &e)
+            {
+              // a singular tangent (a mechanism, a buckled state): the step
+              // failed, the run reports it as diverged
+              report.converged = false;
+              report.diverged  = true;
+              report.accepted  = false;
+              report.message =
+                "the shell's tangent matrix is singular (a mechanism: check "
+                "the boundary conditions and patch joints)";
+              return report;
+            }
           increment.distribute(du);
           solve_time += timer.wall_time();
           u += du;

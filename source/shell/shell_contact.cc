@@ -112,6 +112,7 @@ namespace valvefsi
     {
       dealii::Timer timer;
       pairs.clear();
+      near.clear();
       smallest             = 1e300;
       active_count         = 0;
       const auto &elements = model.elements();

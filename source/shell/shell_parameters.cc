@@ -184,7 +184,9 @@ namespace valvefsi
           Anything(),
           "Edges 'k:edge' on a coordinate plane of symmetry: the component "
           "normal to the plane (the axis closest to the direction across the "
-          "edge) of the edge row and the next row is zero.");
+          "edge) of the edge row is zero, and the other two components of the "
+          "next row equal those of the edge row (no rotation about the edge); "
+          "the control net must cross the plane at right angles.");
         prm.declare_entry("Fixed components",
                           "",
                           Anything(),
@@ -316,8 +318,10 @@ namespace valvefsi
                           "",
                           Anything(),
                           "'name = location' items separated by '|': the "
-                          "sum of the residual f_int - f_ext (the reaction "
-                          "on constrained control points) as name_Rx, ...");
+                          "sum of the residual f_int - f_ext (with inertia "
+                          "and contact forces in dynamic or contact scenes: "
+                          "the reaction on constrained control points) as "
+                          "name_Rx, ...");
         prm.declare_entry("Subdivisions",
                           "0",
                           Integer(0),

@@ -250,7 +250,8 @@ main()
        std::vector<std::pair<unsigned int, std::vector<double>>>{
          {2, {0, 0, 1, 1}},                      // too short / not open
          {2, {0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1}}, // interior multiplicity 3
-         {2, {0, 0, 0, 0.7, 0.3, 1, 1, 1}}})     // decreasing
+         {2, {0, 0, 0, 0.7, 0.3, 1, 1, 1}},      // decreasing
+         {2, {0, 0, 0, 1, 1, 1, 1}}}) // end knot repeated p + 2 times
     {
       bool thrown = false;
       try

@@ -36,6 +36,12 @@ CASES = [
      ["[Shell/Boundary conditions] Fixed components", "x, y, z"]),
     ("zero thickness", ["Shell/Material/Thickness=0"],
      ["[Shell/Material] Thickness"]),
+    ("point without a location", ["Shell/Output/Points=A ="],
+     ["[Shell/Output] Points", "names no point"]),
+    ("degree beyond the limit", ["Shell/Geometry/Degree elevation=12"],
+     ["[Shell/Geometry] Degree elevation", "between 1 and 10"]),
+    ("no degree elevation of a plate", ["Shell/Geometry/Degree elevation=0"],
+     ["[Shell/Geometry] Degree elevation", "degree 2 or more"]),
 ]
 
 
