@@ -18,6 +18,16 @@ namespace valvefsi
         for (unsigned int i = 0; i < n; ++i)
           K.add(dofs[i], n, dofs.data(), &local[i * n], false, false);
       }
+      // the 3 DoFs of every node of an element, node by node
+      void
+      element_dofs(const std::vector<unsigned int>              &nodes,
+                   std::vector<dealii::types::global_dof_index> &dofs)
+      {
+        dofs.resize(3 * nodes.size());
+        for (unsigned int a = 0; a < nodes.size(); ++a)
+          for (unsigned int c = 0; c < 3; ++c)
+            dofs[3 * a + c] = 3 * nodes[a] + c;
+      }
     } // namespace
 
 
@@ -39,10 +49,7 @@ namespace valvefsi
       for (const auto &e : model.elements())
         {
           const unsigned int n = e.nodes.size();
-          dofs.resize(3 * n);
-          for (unsigned int a = 0; a < n; ++a)
-            for (unsigned int c = 0; c < 3; ++c)
-              dofs[3 * a + c] = 3 * e.nodes[a] + c;
+          element_dofs(e.nodes, dofs);
           r.assign(3 * n, 0.0);
           if (K)
             k.assign(9 * n * n, 0.0);
@@ -151,10 +158,7 @@ namespace valvefsi
       for (const auto &e : model.elements())
         {
           const unsigned int n = e.nodes.size();
-          dofs.resize(3 * n);
-          for (unsigned int a = 0; a < n; ++a)
-            for (unsigned int c = 0; c < 3; ++c)
-              dofs[3 * a + c] = 3 * e.nodes[a] + c;
+          element_dofs(e.nodes, dofs);
           m.assign(9 * n * n, 0.0);
           for (const auto &p : e.points)
             {
@@ -218,10 +222,7 @@ namespace valvefsi
           if (!mask[e.patch])
             continue;
           const unsigned int n = e.nodes.size();
-          dofs.resize(3 * n);
-          for (unsigned int a = 0; a < n; ++a)
-            for (unsigned int c = 0; c < 3; ++c)
-              dofs[3 * a + c] = 3 * e.nodes[a] + c;
+          element_dofs(e.nodes, dofs);
           const bool tangent = follower && K;
           if (tangent)
             k.assign(9 * n * n, 0.0);
@@ -392,14 +393,11 @@ namespace valvefsi
             accumulated_angle(p.tangent, t_old[e], phi_old[e], ta);
           // f_ext = m dphi/du (work m phi), tangent -= m d2phi/du2
           const unsigned int n = p.nodes.size();
-          dofs.resize(3 * n);
+          element_dofs(p.nodes, dofs);
           for (unsigned int a = 0; a < n; ++a)
             for (unsigned int c = 0; c < 3; ++c)
-              {
-                dofs[3 * a + c] = 3 * p.nodes[a] + c;
-                f_ext[dofs[3 * a + c]] +=
-                  p.weight * m * phi.dx(c).val() * p.d[a][1 + p.across];
-              }
+              f_ext[dofs[3 * a + c]] +=
+                p.weight * m * phi.dx(c).val() * p.d[a][1 + p.across];
           if (!K)
             continue;
           k.assign(9 * n * n, 0.0);

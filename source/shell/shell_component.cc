@@ -31,44 +31,6 @@ namespace valvefsi
             K.add(i, it->column(), factor * it->value());
       }
 
-      // The named displacement points of Output/Points.
-      struct NamedPoint
-      {
-        std::string  name;
-        unsigned int patch;
-        double       u, v;
-      };
-
-      std::vector<NamedPoint>
-      parse_points(const std::string &text, const ShellModel &model)
-      {
-        std::vector<NamedPoint> points;
-        for (const auto &item : split_items(text, false))
-          {
-            const auto eq = item.find('=');
-            check_input(eq != std::string::npos,
-                        "Shell/Output",
-                        "Points",
-                        "the item '" + item +
-                          "' needs the form 'name = k@u,v'.");
-            auto name  = item.substr(0, eq);
-            name       = name.substr(0, name.find_last_not_of(" \t") + 1);
-            auto where = item.substr(eq + 1);
-            check_input(where.find_first_not_of(" \t") != std::string::npos,
-                        "Shell/Output",
-                        "Points",
-                        "the item '" + item + "' names no point.");
-            where = where.substr(where.find_first_not_of(" \t"));
-            const auto loc =
-              parse_location(where, model, "Shell/Output", "Points", true);
-            check_input(loc.kind != Location::Kind::edge,
-                        "Shell/Output",
-                        "Points",
-                        "'" + where + "' is an edge, not a point.");
-            points.push_back(NamedPoint{name, loc.patch, loc.u, loc.v});
-          }
-        return points;
-      }
     } // namespace
 
 
@@ -216,24 +178,35 @@ namespace valvefsi
                                                  params.contact_penalty,
                                                  params.contact_distance,
                                                  params.contact_search);
-      // check the output points now (input errors before the run)
-      parse_points(params.points, shell_model);
+      // the output points and reaction locations (input errors before the
+      // run, and no parsing in the time loop)
+      for (const auto &item : split_items(params.points, false))
+        {
+          const auto as = split_assignment(item, "Shell/Output", "Points");
+          check_input(!as.second.empty(),
+                      "Shell/Output",
+                      "Points",
+                      "the item '" + item + "' names no point.");
+          const auto loc = parse_location(
+            as.second, shell_model, "Shell/Output", "Points", true);
+          check_input(loc.kind != Location::Kind::edge,
+                      "Shell/Output",
+                      "Points",
+                      "'" + as.second + "' is an edge, not a point.");
+          output_points.push_back(
+            OutputPoint{as.first, loc.patch, loc.u, loc.v});
+        }
       for (const auto &item : split_items(params.reactions, false))
         {
-          const auto eq = item.find('=');
-          check_input(eq != std::string::npos,
-                      "Shell/Output",
-                      "Reactions",
-                      "the item '" + item +
-                        "' needs the form 'name = k:edge'.");
-          auto where = item.substr(eq + 1);
-          check_input(where.find_first_not_of(" \t") != std::string::npos,
+          const auto as = split_assignment(item, "Shell/Output", "Reactions");
+          check_input(!as.second.empty(),
                       "Shell/Output",
                       "Reactions",
                       "the item '" + item + "' names no location.");
-          where = where.substr(where.find_first_not_of(" \t"));
-          parse_location(
-            where, shell_model, "Shell/Output", "Reactions", false);
+          const auto loc = parse_location(
+            as.second, shell_model, "Shell/Output", "Reactions", false);
+          output_reactions.push_back(
+            OutputReaction{as.first, location_nodes(shell_model, loc)});
         }
 
       const unsigned int     n = shell_model.n_dofs();
@@ -675,29 +648,22 @@ namespace valvefsi
     ShellComponent<dim>::functionals(const TimeStepInfo &)
     {
       FunctionalValues values;
-      for (const auto &p : parse_points(params.points, shell_model))
+      for (const auto &p : output_points)
         {
           const auto d = shell_model.displacement(p.patch, p.u, p.v, u);
           values.emplace_back(p.name + "_ux", d[0]);
           values.emplace_back(p.name + "_uy", d[1]);
           values.emplace_back(p.name + "_uz", d[2]);
         }
-      for (const auto &item : split_items(params.reactions, false))
+      for (const auto &r : output_reactions)
         {
-          const auto eq   = item.find('=');
-          auto       name = item.substr(0, eq);
-          name            = name.substr(0, name.find_last_not_of(" \t") + 1);
-          auto where      = item.substr(eq + 1);
-          where           = where.substr(where.find_first_not_of(" \t"));
-          const auto loc  = parse_location(
-            where, shell_model, "Shell/Output", "Reactions", false);
-          dealii::Tensor<1, 3> r;
-          for (const unsigned int n : location_nodes(shell_model, loc))
+          dealii::Tensor<1, 3> sum;
+          for (const unsigned int n : r.nodes)
             for (unsigned int c = 0; c < 3; ++c)
-              r[c] += residual[3 * n + c];
-          values.emplace_back(name + "_Rx", r[0]);
-          values.emplace_back(name + "_Ry", r[1]);
-          values.emplace_back(name + "_Rz", r[2]);
+              sum[c] += residual[3 * n + c];
+          values.emplace_back(r.name + "_Rx", sum[0]);
+          values.emplace_back(r.name + "_Ry", sum[1]);
+          values.emplace_back(r.name + "_Rz", sum[2]);
         }
       // the maximum in-plane principal strain on both faces
       max_mipe_top = max_mipe_bottom = -1e300;

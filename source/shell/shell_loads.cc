@@ -31,6 +31,27 @@ namespace valvefsi
 
 
 
+    std::pair<std::string, std::string>
+    split_assignment(const std::string &item,
+                     const std::string &section,
+                     const std::string &entry)
+    {
+      const auto eq = item.find('=');
+      check_input(eq != std::string::npos,
+                  section,
+                  entry,
+                  "the item '" + item + "' needs the form 'where = what'.");
+      auto trim = [](const std::string &s) {
+        const auto b = s.find_first_not_of(" \t");
+        return b == std::string::npos ?
+                 std::string() :
+                 s.substr(b, s.find_last_not_of(" \t") - b + 1);
+      };
+      return {trim(item.substr(0, eq)), trim(item.substr(eq + 1))};
+    }
+
+
+
     Location
     parse_location(const std::string &text,
                    const ShellModel  &model,
@@ -161,26 +182,6 @@ namespace valvefsi
 
     namespace
     {
-      // "left = right" -> (left, right)
-      std::pair<std::string, std::string>
-      split_assignment(const std::string &item,
-                       const std::string &section,
-                       const std::string &entry)
-      {
-        const auto eq = item.find('=');
-        check_input(eq != std::string::npos,
-                    section,
-                    entry,
-                    "the item '" + item + "' needs the form 'where = what'.");
-        auto trim = [](const std::string &s) {
-          const auto b = s.find_first_not_of(" \t");
-          return b == std::string::npos ?
-                   std::string() :
-                   s.substr(b, s.find_last_not_of(" \t") - b + 1);
-        };
-        return {trim(item.substr(0, eq)), trim(item.substr(eq + 1))};
-      }
-
       // "k:edge:xyz" -> location text and component mask
       std::pair<std::string, std::array<bool, 3>>
       split_components(const std::string &item,

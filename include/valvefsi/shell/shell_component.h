@@ -122,6 +122,21 @@ namespace valvefsi
       dealii::Vector<double> u_old, v_old, a_old; ///< at t_n
       dealii::Vector<double> residual, f_int, f_ext;
 
+      /// Output/Points and Output/Reactions, parsed once at setup
+      struct OutputPoint
+      {
+        std::string  name;
+        unsigned int patch;
+        double       u, v;
+      };
+      struct OutputReaction
+      {
+        std::string               name;
+        std::vector<unsigned int> nodes;
+      };
+      std::vector<OutputPoint>    output_points;
+      std::vector<OutputReaction> output_reactions;
+
       unsigned int last_iterations = 0;
       double       max_mipe_top = 0, max_mipe_bottom = 0;
       double       assembly_time = 0, solve_time = 0, contact_time = 0;

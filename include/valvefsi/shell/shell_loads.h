@@ -47,6 +47,13 @@ namespace valvefsi
                    const Location    &location,
                    const unsigned int row = 0);
 
+    /// Split "where = what" into its trimmed sides; throws InputError naming
+    /// the entry if there is no '='.
+    std::pair<std::string, std::string>
+    split_assignment(const std::string &item,
+                     const std::string &section,
+                     const std::string &entry);
+
     /// Split "a | b | c" into trimmed non-empty items.
     std::vector<std::string>
     split_items(const std::string &text, const bool also_commas);
