@@ -7,7 +7,7 @@
 #include <valvefsi/core/command_line.h>
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/core/input_file.h>
-#include <valvefsi/core/simulation.h>
+#include <valvefsi/app/simulation.h>
 
 #include <iostream>
 

@@ -45,3 +45,12 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fluid.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cardiovascular.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/wall.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/shell.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/golden.cmake)
+
+# The layering of doc/design.md: no forbidden #include edge between folders,
+# and the check itself reports a planted fluid -> wall include.
+valvefsi_test(NAME tools/layering LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/layering.py --root ${CMAKE_SOURCE_DIR})
+valvefsi_test(NAME tools/layering-detects-violation LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/layering.py --root ${CMAKE_SOURCE_DIR}
+  --self-test)

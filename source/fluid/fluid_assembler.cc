@@ -289,11 +289,11 @@ namespace valvefsi
             wall_values->reinit(
               static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
                 cell));
-            typename SolidCellAssembler<dim>::CellFields wf;
+            typename ConformingRegionKernel<dim>::CellFields wf;
             wf.displacement = &W;
             wf.velocity     = &U;
             wf.acceleration = fields.rate != nullptr ? &D : nullptr;
-            wall->cell_assembler().add_cell(
+            wall->region_kernel().add_cell(
               *wall_values, wf, options.wall_factors, n_c, with_matrix, Rv, K);
           }
         else

@@ -1,3 +1,4 @@
+#include <valvefsi/geometry/mesh_generator_registry.h>
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/fluid/fluid_component.h>
 
@@ -49,10 +50,9 @@ namespace valvefsi
   {
     params.parse_parameters(prm);
     prm.enter_subsection("Fluid");
-    linear_params.parse_parameters(prm);
-    if (linear_params.preconditioner == "auto")
-      linear_params.preconditioner =
-        context.time.mode == TimeParameters::Mode::steady ? "ilu" : "amg";
+    linear_params.parse_parameters(prm,
+                                   context.time.mode ==
+                                     TimeParameters::Mode::steady);
     functional_params.parse_parameters(prm);
     prm.enter_subsection("Boundary conditions");
     for (const auto &name : context.boundary_names.names())
@@ -282,6 +282,24 @@ namespace valvefsi
   FluidComponent<dim>::wall_reference_mapping() const
   {
     return *geometry.reference;
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  FluidComponent<dim>::velocity_degree() const
+  {
+    return params.degree;
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  FluidComponent<dim>::geometry_degree() const
+  {
+    return params.degree;
   }
 
 

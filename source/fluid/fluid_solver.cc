@@ -791,7 +791,7 @@ namespace valvefsi
           assemble_residual(step, true);
 
         residual *= -1.0;
-        FluidLinearSolver::Result lin;
+        LinearSolver::Result lin;
         const double eta = solver.forcing_term(it, r, r_previous, tol);
         {
           dealii::TimerOutput::Scope scope(context.timer,
@@ -1114,7 +1114,7 @@ namespace valvefsi
   }
 
   template <int dim>
-  const FluidLinearSolver &
+  const LinearSolver &
   FluidSolver<dim>::linear_solver() const
   {
     return solver;

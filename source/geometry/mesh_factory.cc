@@ -5,7 +5,7 @@
 
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/geometry/mesh_factory.h>
-#include <valvefsi/geometry/turek_hron_generator.h>
+#include <valvefsi/geometry/mesh_generator_registry.h>
 
 #include <algorithm>
 #include <fstream>
@@ -35,15 +35,9 @@ namespace valvefsi
         "hyper_rectangle, subdivided_hyper_rectangle, channel_with_cylinder, "
         "hyper_ball, cylinder (any name accepted by "
         "GridGenerator::generate_from_name_and_arguments), or one of "
-        "ValveFSI's generators: 'pipe' (3D O-grid tube, subsection Pipe; "
-        "boundary ids 0 inflow, 1 outflow, 2 wall, named so when Boundary "
-        "names is empty; Generator arguments are ignored) and 'artery' (the "
-        "pipe's lumen inside a conforming wall of material id 1 when the "
-        "scene has a wall component; ids 0 inflow, 1 outflow, 2 outer, 3 "
-        "ring, 4 lumen) and 'turek-hron' (2D: the Turek-Hron FSI channel "
-        "with cylinder and elastic flag, the flag of material id 1 with a "
-        "wall component and a hole otherwise; ids 0 inflow, 1 outflow, 2 "
-        "walls, 3 cylinder, 4 flag).");
+        "ValveFSI's generators (their boundaries are named so when Boundary "
+        "names is empty; Generator arguments are ignored): " +
+          MeshGeneratorRegistry::instance().documentation() + ".");
       prm.declare_entry(
         "Generator arguments",
         "0: 1: true",
@@ -121,14 +115,6 @@ namespace valvefsi
     prm.leave_subsection();
     prm.leave_subsection();
     pipe.parse_parameters(prm);
-    pipe.artery = generator == "artery";
-    prm.enter_subsection("Scene");
-    {
-      const auto c =
-        dealii::Utilities::split_string_list(prm.get("Components"), ',');
-      pipe.with_wall = std::find(c.begin(), c.end(), "wall") != c.end();
-    }
-    prm.leave_subsection();
     if (source == "generator")
       boundary_names = boundary_names_or_default(boundary_names, generator);
     check_input(source != "file" || !mesh_file.empty(),
@@ -197,11 +183,17 @@ namespace valvefsi
               const BoundaryNames                               &names,
               const ExpressionConstants                         &constants)
   {
-    if (params.source == "generator" &&
-        (params.generator == "pipe" || params.generator == "artery"))
-      make_pipe(tria, params.pipe);
-    else if (params.source == "generator" && params.generator == "turek-hron")
-      make_turek_hron(tria, params.pipe.with_wall);
+    const MeshGeneratorEntry *own =
+      params.source == "generator" ?
+        MeshGeneratorRegistry::instance().find(params.generator) :
+        nullptr;
+    if (own != nullptr)
+      {
+        if constexpr (dim == 2)
+          own->create_2d(tria, params);
+        else
+          own->create_3d(tria, params);
+      }
     else if (params.source == "generator")
       {
         try
@@ -231,9 +223,7 @@ namespace valvefsi
     // (the artery's default names include the surfaces of both variants:
     // with a wall 'lumen' is interior, without one 'outer' and 'ring' do
     // not exist)
-    const bool optional_surfaces =
-      params.source == "generator" &&
-      (params.generator == "artery" || params.generator == "turek-hron");
+    const bool optional_surfaces = own != nullptr && own->optional_surfaces;
     for (const auto id : named_ids)
       check_input(optional_surfaces ||
                     std::find(mesh_ids.begin(), mesh_ids.end(), id) !=

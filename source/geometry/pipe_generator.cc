@@ -4,6 +4,8 @@
 #include <deal.II/grid/tria.h>
 
 #include <valvefsi/core/input_error.h>
+#include <valvefsi/geometry/mesh_factory.h>
+#include <valvefsi/geometry/mesh_generator_registry.h>
 #include <valvefsi/geometry/pipe_generator.h>
 
 #include <cmath>
@@ -261,4 +263,55 @@ namespace valvefsi
   template void
   make_pipe<3>(dealii::parallel::distributed::Triangulation<3> &,
                const PipeParameters &);
+
+
+
+  namespace
+  {
+    template <int dim>
+    void
+    make_artery(dealii::parallel::distributed::Triangulation<dim> &tria,
+                const MeshParameters                              &params)
+    {
+      PipeParameters p = params.pipe;
+      p.artery         = true;
+      make_pipe(tria, p);
+    }
+
+    MeshGeneratorEntry
+    pipe_entry()
+    {
+      MeshGeneratorEntry e;
+      e.description = "3D O-grid tube, subsection Pipe; boundary ids 0 "
+                      "inflow, 1 outflow, 2 wall";
+      e.default_boundary_names = "inflow:0, outflow:1, wall:2";
+      e.create_2d = [](auto &tria, const MeshParameters &params) {
+        make_pipe(tria, params.pipe);
+      };
+      e.create_3d = [](auto &tria, const MeshParameters &params) {
+        make_pipe(tria, params.pipe);
+      };
+      return e;
+    }
+
+    MeshGeneratorEntry
+    artery_entry()
+    {
+      MeshGeneratorEntry e;
+      e.description =
+        "the pipe's lumen inside a conforming wall of material id 1 when the "
+        "scene has a wall component; ids 0 inflow, 1 outflow, 2 outer, 3 "
+        "ring, 4 lumen";
+      e.default_boundary_names = "inflow:0, outflow:1, outer:2, ring:3, lumen:4";
+      // with a wall 'lumen' is interior, without one 'outer' and 'ring' do
+      // not exist
+      e.optional_surfaces = true;
+      e.create_2d         = &make_artery<2>;
+      e.create_3d         = &make_artery<3>;
+      return e;
+    }
+
+    const MeshGeneratorRegistration register_pipe("pipe", pipe_entry());
+    const MeshGeneratorRegistration register_artery("artery", artery_entry());
+  } // namespace
 } // namespace valvefsi

@@ -2,6 +2,8 @@
 #include <deal.II/grid/manifold_lib.h>
 #include <deal.II/grid/tria.h>
 
+#include <valvefsi/geometry/mesh_factory.h>
+#include <valvefsi/geometry/mesh_generator_registry.h>
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/geometry/turek_hron_generator.h>
 
@@ -188,4 +190,33 @@ namespace valvefsi
   template void
   make_turek_hron<3>(dealii::parallel::distributed::Triangulation<3> &,
                      const bool);
+
+
+
+  namespace
+  {
+    MeshGeneratorEntry
+    turek_hron_entry()
+    {
+      MeshGeneratorEntry e;
+      e.description =
+        "2D: the Turek-Hron FSI channel with cylinder and elastic flag, the "
+        "flag of material id 1 with a wall component and a hole otherwise; "
+        "ids 0 inflow, 1 outflow, 2 walls, 3 cylinder, 4 flag";
+      e.default_boundary_names =
+        "inflow:0, outflow:1, walls:2, cylinder:3, flag:4";
+      // without a wall the flag is a hole, with one 'flag' is interior
+      e.optional_surfaces = true;
+      e.create_2d         = [](auto &tria, const MeshParameters &params) {
+        make_turek_hron(tria, params.pipe.with_wall);
+      };
+      e.create_3d = [](auto &tria, const MeshParameters &params) {
+        make_turek_hron(tria, params.pipe.with_wall);
+      };
+      return e;
+    }
+
+    const MeshGeneratorRegistration register_turek_hron("turek-hron",
+                                                        turek_hron_entry());
+  } // namespace
 } // namespace valvefsi

@@ -6,8 +6,11 @@
 #include <deal.II/fe/fe_values_extractors.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <valvefsi/geometry/mesh_generator_registry.h>
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/mesh_motion/mesh_motion_component.h>
+
+#include <algorithm>
 
 #include <iomanip>
 #include <iostream>
@@ -41,8 +44,10 @@ namespace valvefsi
                       "0",
                       Integer(0, 4),
                       "Polynomial degree of the displacement field and of "
-                      "the moving mapping; 0: Fluid/Degree (the mesh "
-                      "velocity then lives in the fluid's velocity space).");
+                      "the moving mapping; 0: the degree of the components "
+                      "assembled on the moving mesh, i.e. Fluid/Degree (the "
+                      "mesh velocity then lives in the fluid's velocity "
+                      "space), or 1 without a fluid.");
     prm.declare_entry(
       "Stiffening exponent",
       "1",
@@ -255,13 +260,19 @@ namespace valvefsi
   MeshMotionComponent<dim>::connect(
     const std::vector<Component<dim> *> &components)
   {
+    unsigned int user_degree = 0;
     for (auto *c : components)
       {
         if (auto *k = dynamic_cast<const WallKinematics<dim> *>(c))
           wall_kinematics = k;
         if (auto *w = dynamic_cast<const ConformingWall<dim> *>(c))
           wall = w;
+        if (auto *u = dynamic_cast<const MovingMeshUser *>(c))
+          user_degree = std::max(user_degree, u->geometry_degree());
       }
+    // Degree = 0: the degree of the components assembled on the mesh.
+    if (params.degree == 0)
+      params.degree = user_degree > 0 ? user_degree : 1;
     if (wall_kinematics == nullptr)
       wall = nullptr;
     check_input(wall == nullptr || !prescribed,
@@ -296,12 +307,6 @@ namespace valvefsi
   MeshMotionComponent<dim>::parse_parameters(dealii::ParameterHandler &prm)
   {
     params.parse_parameters(prm, context.boundary_names);
-    if (params.degree == 0)
-      {
-        prm.enter_subsection("Fluid");
-        params.degree = prm.get_integer("Degree");
-        prm.leave_subsection();
-      }
     const std::string section = "Mesh motion";
     if (params.method == "prescribed")
       prescribed = std::make_unique<Expression<dim>>(

@@ -2,7 +2,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <valvefsi/core/input_error.h>
-#include <valvefsi/mesh_motion/mesh_kinematics.h>
+#include <valvefsi/coupling/mesh_kinematics.h>
 #include <valvefsi/wall/wall_component.h>
 
 namespace valvefsi
@@ -37,7 +37,9 @@ namespace valvefsi
   void
   WallComponent<dim>::parse_parameters(dealii::ParameterHandler &prm)
   {
-    params.parse_parameters(prm, context.boundary_names);
+    params.parse_parameters(prm,
+                            context.boundary_names,
+                            context.time.mode == TimeParameters::Mode::steady);
     register_solid_materials<dim>();
     material = SolidMaterialRegistry<dim>::instance().create(params.material,
                                                              params.constants);
@@ -126,17 +128,20 @@ namespace valvefsi
                                                 section,
                                                 "Exact displacement");
 
-    prm.enter_subsection("Scene");
-    const auto components =
-      dealii::Utilities::split_string_list(prm.get("Components"), ',');
-    prm.leave_subsection();
-    with_fluid = std::find(components.begin(), components.end(), "fluid") !=
-                 components.end();
     check_input(params.density > 0 ||
                   context.time.mode == TimeParameters::Mode::steady,
                 section,
                 "Density",
                 "must be positive for a transient run (the mass matrix).");
+  }
+
+
+
+  template <int dim>
+  void
+  WallComponent<dim>::configure_mode()
+  {
+    const std::string section = "Wall";
     if (!with_fluid)
       {
         check_input(params.material_ids.empty(),
@@ -152,9 +157,7 @@ namespace valvefsi
       }
 
     // Conforming FSI: the fluid solves the wall's cells.
-    prm.enter_subsection("Fluid");
-    const unsigned int fluid_degree = prm.get_integer("Degree");
-    prm.leave_subsection();
+    const unsigned int fluid_degree = kinematics->velocity_degree();
     check_input(params.degree == 0 || params.degree == fluid_degree,
                 section,
                 "Degree",
@@ -228,6 +231,8 @@ namespace valvefsi
   void
   WallComponent<dim>::connect(const std::vector<Component<dim> *> &components)
   {
+    // The mode follows from the interfaces found: a fluid that integrates
+    // the wall's displacement (WallKinematics) means conforming FSI.
     bool mesh_moves = false;
     for (auto *c : components)
       {
@@ -236,8 +241,8 @@ namespace valvefsi
         if (dynamic_cast<const MeshKinematics<dim> *>(c) != nullptr)
           mesh_moves = true;
       }
-    AssertThrow(!with_fluid || kinematics != nullptr,
-                dealii::ExcInternalError());
+    with_fluid = kinematics != nullptr;
+    configure_mode();
     if (with_fluid)
       {
         // the mesh must have wall cells
@@ -270,8 +275,8 @@ namespace valvefsi
   }
 
   template <int dim>
-  const SolidCellAssembler<dim> &
-  WallComponent<dim>::cell_assembler() const
+  const ConformingRegionKernel<dim> &
+  WallComponent<dim>::region_kernel() const
   {
     return *fsi_assembler;
   }
@@ -493,10 +498,29 @@ namespace valvefsi
   template class WallComponent<2>;
   template class WallComponent<3>;
 
-  VALVEFSI_REGISTER_COMPONENT(
-    WallComponent,
-    "wall",
-    "hyperelastic solid (artery wall; subsection Wall): total-Lagrangian "
-    "neo-Hookean or St. Venant-Kirchhoff elastodynamics with "
-    "mass-proportional damping.")
+  namespace
+  {
+    template <int dim>
+    struct RegisterWallComponent
+    {
+      RegisterWallComponent()
+      {
+        ComponentEntry<dim> entry;
+        entry.description =
+          "hyperelastic solid (artery wall; subsection Wall): "
+          "total-Lagrangian neo-Hookean or St. Venant-Kirchhoff "
+          "elastodynamics with mass-proportional damping.";
+        entry.declare = &WallComponent<dim>::declare_parameters;
+        // generators with a solid part (artery, turek-hron) mesh it
+        entry.needs_solid_region = true;
+        entry.create = [](const SceneContext<dim> &context) {
+          return std::unique_ptr<Component<dim>>(
+            new WallComponent<dim>(context));
+        };
+        ComponentRegistry<dim>::instance().add("wall", entry);
+      }
+    };
+    RegisterWallComponent<2> register_wall_2d;
+    RegisterWallComponent<3> register_wall_3d;
+  } // namespace
 } // namespace valvefsi

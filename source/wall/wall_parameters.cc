@@ -1,3 +1,4 @@
+#include <valvefsi/geometry/mesh_generator_registry.h>
 #include <valvefsi/core/expression.h>
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/wall/wall_parameters.h>
@@ -159,7 +160,8 @@ namespace valvefsi
 
   void
   WallParameters::parse_parameters(dealii::ParameterHandler &prm,
-                                   const BoundaryNames      &names)
+                                   const BoundaryNames      &names,
+                                   const bool                steady)
   {
     prm.enter_subsection("Wall");
     material = prm.get("Material");
@@ -198,7 +200,7 @@ namespace valvefsi
     exact_displacement   = prm.get("Exact displacement");
     fixed_region         = prm.get("Fixed region");
     newton.parse_parameters(prm);
-    linear.parse_parameters(prm);
+    linear.parse_parameters(prm, steady);
     prm.enter_subsection("Boundary conditions");
     for (const auto &name : names.names())
       {

@@ -10,7 +10,7 @@
 #include <valvefsi/core/generalized_alpha.h>
 #include <valvefsi/core/input_file.h>
 #include <valvefsi/core/registry.h>
-#include <valvefsi/geometry/boundary_names.h>
+#include <valvefsi/core/boundary_names.h>
 
 #include <map>
 #include <memory>
@@ -200,6 +200,10 @@ namespace valvefsi
     /// false: the component works without the scene's mesh (a scene of
     /// such components only builds no mesh at all)
     bool needs_mesh = true;
+    /// true: the component lives on a solid region of the mesh, which the
+    /// generators that have one (artery, turek-hron) then mesh as cells of
+    /// material id 1 (without such a component they leave it out)
+    bool needs_solid_region = false;
     std::function<void(dealii::ParameterHandler &, const InputFile &)> declare;
     std::function<std::unique_ptr<Component<dim>>(const SceneContext<dim> &)>
       create;

@@ -96,7 +96,7 @@ namespace valvefsi
      * level of the residual. The fluid computes Q before every residual
      * evaluation (set_flow_rate()) and adds the tangent
      * alpha_f dP/dQ v v^T, v_i = int N_i n ds, as a low-rank term of the
-     * Jacobian (FluidLinearSolver).
+     * Jacobian (LinearSolver).
      */
     virtual bool
     needs_flow_rate() const;

@@ -12,7 +12,7 @@
 #include <valvefsi/core/expression.h>
 #include <valvefsi/fluid/boundary_condition.h>
 #include <valvefsi/fluid/fluid_parameters.h>
-#include <valvefsi/wall/conforming_wall.h>
+#include <valvefsi/coupling/conforming_wall.h>
 
 #include <map>
 #include <memory>
@@ -83,7 +83,7 @@ namespace valvefsi
       const dealii::Mapping<dim> *mapping = nullptr;
       /// derivatives of the wall's displacement, velocity and acceleration
       /// with respect to the unknown u_{n+1}
-      typename SolidCellAssembler<dim>::Factors wall_factors;
+      typename ConformingRegionKernel<dim>::Factors wall_factors;
     };
 
     /// Flow rate Q = int (u - uhat).n ds through the boundaries of one

@@ -6,11 +6,11 @@
 
 #include <valvefsi/core/component.h>
 #include <valvefsi/fluid/boundary_condition.h>
-#include <valvefsi/fluid/fluid_linear_solver.h>
+#include <valvefsi/linear_algebra/linear_solver.h>
 #include <valvefsi/fluid/fluid_parameters.h>
 #include <valvefsi/fluid/fluid_solver.h>
 #include <valvefsi/postprocess/field_output.h>
-#include <valvefsi/postprocess/fluid_functionals.h>
+#include <valvefsi/fluid/fluid_functionals.h>
 
 #include <map>
 #include <memory>
@@ -24,7 +24,9 @@ namespace valvefsi
    * and the field output.
    */
   template <int dim>
-  class FluidComponent : public Component<dim>, public WallKinematics<dim>
+  class FluidComponent : public Component<dim>,
+                         public WallKinematics<dim>,
+                         public MovingMeshUser
   {
   public:
     explicit FluidComponent(const SceneContext<dim> &context);
@@ -82,6 +84,13 @@ namespace valvefsi
     // WallKinematics (conforming FSI)
     const dealii::DoFHandler<dim> &
     wall_dof_handler() const override;
+
+    unsigned int
+    velocity_degree() const override;
+
+    // MovingMeshUser: the mesh moves with the velocity's degree
+    unsigned int
+    geometry_degree() const override;
 
     const dealii::TrilinosWrappers::MPI::Vector &
     wall_displacement() const override;

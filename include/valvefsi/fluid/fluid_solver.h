@@ -15,10 +15,10 @@
 #include <valvefsi/core/generalized_alpha.h>
 #include <valvefsi/fluid/boundary_condition.h>
 #include <valvefsi/fluid/fluid_assembler.h>
-#include <valvefsi/fluid/fluid_linear_solver.h>
+#include <valvefsi/linear_algebra/linear_solver.h>
 #include <valvefsi/fluid/fluid_parameters.h>
-#include <valvefsi/mesh_motion/mesh_kinematics.h>
-#include <valvefsi/wall/conforming_wall.h>
+#include <valvefsi/coupling/mesh_kinematics.h>
+#include <valvefsi/coupling/conforming_wall.h>
 
 #include <map>
 #include <memory>
@@ -181,7 +181,7 @@ namespace valvefsi
 
     /// Wall times of the phases (assembly, preconditioner setup, solve).
     double assembly_time = 0;
-    const FluidLinearSolver &
+    const LinearSolver &
     linear_solver() const;
 
   private:
@@ -254,7 +254,7 @@ namespace valvefsi
     // Ifpack smoothers keep pointers into it): declared first, destroyed
     // last.
     dealii::TrilinosWrappers::SparseMatrix jacobian;
-    FluidLinearSolver                      solver;
+    LinearSolver                      solver;
 
     // owned vectors
     dealii::TrilinosWrappers::MPI::Vector iterate;      ///< u_{n+1}, P
@@ -289,7 +289,7 @@ namespace valvefsi
     std::map<const FluidBoundaryCondition<dim> *,
              typename FluidAssembler<dim>::FlowRate>
                                                 flow;
-    std::vector<FluidLinearSolver::LowRankTerm> low_rank;
+    std::vector<LinearSolver::LowRankTerm> low_rank;
 
     // conforming wall
     const ConformingWall<dim> *wall = nullptr;

@@ -5,7 +5,7 @@
 #include <deal.II/distributed/tria.h>
 
 #include <valvefsi/core/expression.h>
-#include <valvefsi/geometry/boundary_names.h>
+#include <valvefsi/core/boundary_names.h>
 #include <valvefsi/geometry/pipe_generator.h>
 
 #include <string>
@@ -33,6 +33,8 @@ namespace valvefsi
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
+    /// Reads the subsection; the scene sets pipe.with_wall (whether a
+    /// component needs a solid region) itself.
     void
     parse_parameters(dealii::ParameterHandler &prm);
   };

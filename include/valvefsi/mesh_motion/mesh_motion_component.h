@@ -9,9 +9,9 @@
 
 #include <valvefsi/core/component.h>
 #include <valvefsi/mesh_motion/elastic_mesh_solver.h>
-#include <valvefsi/mesh_motion/mesh_kinematics.h>
+#include <valvefsi/coupling/mesh_kinematics.h>
 #include <valvefsi/postprocess/field_output.h>
-#include <valvefsi/wall/conforming_wall.h>
+#include <valvefsi/coupling/conforming_wall.h>
 
 #include <map>
 #include <memory>

@@ -5,6 +5,7 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/fe/fe_values.h>
 
+#include <valvefsi/coupling/conforming_wall.h>
 #include <valvefsi/wall/solid_material.h>
 
 #include <array>
@@ -33,25 +34,11 @@ namespace valvefsi
    * n_c >= dim (the fluid's layout has n_c = dim + 1).
    */
   template <int dim>
-  class SolidCellAssembler
+  class SolidCellAssembler : public ConformingRegionKernel<dim>
   {
   public:
-    struct Factors
-    {
-      double cd = 1;
-      double cv = 0;
-      double ca = 0;
-      /// scale of the body force (load stepping)
-      double load = 1;
-    };
-
-    /// Per cell: coefficient [a][i] of shape function a, component i.
-    struct CellFields
-    {
-      const std::vector<std::array<double, dim + 1>> *displacement = nullptr;
-      const std::vector<std::array<double, dim + 1>> *velocity     = nullptr;
-      const std::vector<std::array<double, dim + 1>> *acceleration = nullptr;
-    };
+    using Factors    = typename ConformingRegionKernel<dim>::Factors;
+    using CellFields = typename ConformingRegionKernel<dim>::CellFields;
 
     SolidCellAssembler(const SolidMaterial<dim>    &material,
                        const double                 density,
@@ -70,7 +57,7 @@ namespace valvefsi
              const unsigned int           n_c,
              const bool                   with_matrix,
              std::vector<double>         &R,
-             std::vector<double>         &K) const;
+             std::vector<double>         &K) const override;
 
     /// Stored energy and kinetic energy of the cell.
     std::pair<double, double>

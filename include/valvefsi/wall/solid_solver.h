@@ -12,7 +12,8 @@
 
 #include <valvefsi/core/component.h>
 #include <valvefsi/core/expression.h>
-#include <valvefsi/fluid/fluid_linear_solver.h>
+#include <valvefsi/linear_algebra/linear_solver.h>
+#include <valvefsi/coupling/wall_boundary_data.h>
 #include <valvefsi/wall/solid_cell_assembler.h>
 #include <valvefsi/wall/wall_parameters.h>
 
@@ -24,37 +25,6 @@
 
 namespace valvefsi
 {
-  /**
-   * Boundary data of the wall resolved to boundary ids.
-   */
-  template <int dim>
-  struct WallBoundaryData
-  {
-    /// d = data (fixed: zero)
-    std::map<dealii::types::boundary_id, std::unique_ptr<Expression<dim>>>
-                                         displacement;
-    std::set<dealii::types::boundary_id> slide;
-    /// dead-load tractions
-    std::map<dealii::types::boundary_id, std::unique_ptr<Expression<dim>>>
-      traction;
-    /// nodes of wall cells where this is positive are held fixed
-    std::unique_ptr<Expression<dim>> fixed_region;
-  };
-
-  /**
-   * The DoFs of the first dim components (displacement or velocity) at the
-   * support points of the cells with @p is_wall whose reference position
-   * lies in @p data.fixed_region, for zero constraints (none without a
-   * region).
-   */
-  template <int dim>
-  std::vector<dealii::types::global_dof_index>
-  fixed_region_dofs(
-    const dealii::DoFHandler<dim>                               &dofs,
-    const dealii::Mapping<dim>                                  &mapping,
-    const WallBoundaryData<dim>                                 &data,
-    const std::function<bool(const dealii::types::material_id)> &is_wall);
-
   /**
    * The wall alone (no fluid): total-Lagrangian elastodynamics with the
    * displacement d_{n+1} as unknown, on all cells of the scene's mesh.
@@ -176,7 +146,7 @@ namespace valvefsi
     std::vector<dealii::types::global_dof_index> fixed_dofs;
 
     dealii::TrilinosWrappers::SparseMatrix matrix;
-    FluidLinearSolver                      solver;
+    LinearSolver                      solver;
 
     // owned
     dealii::TrilinosWrappers::MPI::Vector x; ///< d_{n+1} iterate

@@ -5,7 +5,7 @@
 
 #include <valvefsi/core/component.h>
 #include <valvefsi/postprocess/field_output.h>
-#include <valvefsi/wall/conforming_wall.h>
+#include <valvefsi/coupling/conforming_wall.h>
 #include <valvefsi/wall/solid_material.h>
 #include <valvefsi/wall/solid_solver.h>
 #include <valvefsi/wall/wall_parameters.h>
@@ -85,8 +85,8 @@ namespace valvefsi
     bool
     is_wall_cell(const dealii::types::material_id id) const override;
 
-    const SolidCellAssembler<dim> &
-    cell_assembler() const override;
+    const ConformingRegionKernel<dim> &
+    region_kernel() const override;
 
     const WallBoundaryData<dim> &
     boundary_data() const override;
@@ -108,6 +108,11 @@ namespace valvefsi
     std::unique_ptr<SolidSolver<dim>>   solver;
     // conforming FSI
     bool                                               with_fluid = false;
+
+    /// The checks and objects of the mode chosen in connect(): the wall
+    /// alone (its own SolidSolver) or conforming with the fluid.
+    void
+    configure_mode();
     std::set<dealii::types::material_id>               wall_ids;
     std::unique_ptr<Expression<dim>>                   body_force;
     std::unique_ptr<SolidCellAssembler<dim>>           fsi_assembler;

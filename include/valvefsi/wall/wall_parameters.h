@@ -5,8 +5,8 @@
 
 #include <valvefsi/core/input_file.h>
 #include <valvefsi/core/newton_parameters.h>
-#include <valvefsi/fluid/fluid_linear_solver.h>
-#include <valvefsi/geometry/boundary_names.h>
+#include <valvefsi/linear_algebra/linear_solver.h>
+#include <valvefsi/core/boundary_names.h>
 #include <valvefsi/wall/solid_material.h>
 
 #include <map>
@@ -51,8 +51,12 @@ namespace valvefsi
                        const InputFile          &input,
                        const unsigned int        dim);
 
+    /// @p steady: the scene is steady (resolves Linear solver/Preconditioner
+    /// = auto, see LinearSolverParameters::resolve()).
     void
-    parse_parameters(dealii::ParameterHandler &prm, const BoundaryNames &names);
+    parse_parameters(dealii::ParameterHandler &prm,
+                     const BoundaryNames      &names,
+                     const bool                steady);
   };
 } // namespace valvefsi
 

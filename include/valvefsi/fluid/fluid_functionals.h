@@ -1,5 +1,5 @@
-#ifndef valvefsi_postprocess_fluid_functionals_h
-#define valvefsi_postprocess_fluid_functionals_h
+#ifndef valvefsi_fluid_fluid_functionals_h
+#define valvefsi_fluid_fluid_functionals_h
 
 #include <deal.II/base/mpi_remote_point_evaluation.h>
 #include <deal.II/base/parameter_handler.h>
@@ -8,7 +8,7 @@
 #include <valvefsi/core/component.h>
 #include <valvefsi/core/expression.h>
 #include <valvefsi/fluid/fluid_solver.h>
-#include <valvefsi/geometry/boundary_names.h>
+#include <valvefsi/core/boundary_names.h>
 
 #include <memory>
 #include <set>

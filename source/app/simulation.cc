@@ -4,7 +4,7 @@
 
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/core/json_writer.h>
-#include <valvefsi/core/simulation.h>
+#include <valvefsi/app/simulation.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -240,14 +240,18 @@ namespace valvefsi
                                                      "Geometry",
                                                      "Boundary names");
 
-    // a scene of components that need no mesh (a shell alone) builds none
+    // a scene of components that need no mesh (a shell alone) builds none;
+    // a solid region is meshed when a component lives on it (the wall)
     bool needs_mesh = false;
     for (const auto &name : scene.components)
       {
         const auto it = ComponentRegistry<dim>::instance().all().find(name);
-        if (it != ComponentRegistry<dim>::instance().all().end() &&
-            it->second.needs_mesh)
-          needs_mesh = true;
+        if (it != ComponentRegistry<dim>::instance().all().end())
+          {
+            needs_mesh = needs_mesh || it->second.needs_mesh;
+            mesh_params.pipe.with_wall =
+              mesh_params.pipe.with_wall || it->second.needs_solid_region;
+          }
       }
     if (needs_mesh)
       {

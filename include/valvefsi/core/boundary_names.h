@@ -1,5 +1,5 @@
-#ifndef valvefsi_geometry_boundary_names_h
-#define valvefsi_geometry_boundary_names_h
+#ifndef valvefsi_core_boundary_names_h
+#define valvefsi_core_boundary_names_h
 
 #include <deal.II/base/types.h>
 
@@ -58,30 +58,6 @@ namespace valvefsi
     std::map<std::string, std::set<dealii::types::boundary_id>> by_name;
   };
 
-  /// Parse the names in a Geometry/Boundary names list without checking.
-  std::vector<std::string>
-  boundary_names_in(const std::string &list);
-
-  /**
-   * The boundary names a ValveFSI generator gives its mesh when
-   * Geometry/Boundary names is empty ('pipe': "inflow:0, outflow:1, wall:2"),
-   * or "" for other generators.
-   */
-  std::string
-  default_boundary_names(const std::string &generator);
-
-  /// Geometry/Boundary names as given, or the generator's default.
-  std::string
-  boundary_names_or_default(const std::string &names,
-                            const std::string &generator);
-
-  /**
-   * The names for which a component declares its per-boundary subsections:
-   * those of @p names (or of the generator's default), or the placeholder
-   * "<boundary name>" for the parameter documentation when there are none.
-   */
-  std::vector<std::string>
-  names_to_declare(const std::string &names, const std::string &generator);
 } // namespace valvefsi
 
 #endif

@@ -1,5 +1,5 @@
-#ifndef valvefsi_mesh_motion_mesh_kinematics_h
-#define valvefsi_mesh_motion_mesh_kinematics_h
+#ifndef valvefsi_coupling_mesh_kinematics_h
+#define valvefsi_coupling_mesh_kinematics_h
 
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
@@ -59,6 +59,21 @@ namespace valvefsi
     /// Changes whenever the geometry or the mesh velocity changes.
     virtual unsigned long
     version() const = 0;
+  };
+
+  /**
+   * Offered by a component that is assembled on the moving mesh (the
+   * fluid): the polynomial degree it wants the moving geometry to have. A
+   * mesh motion with Degree = 0 takes the largest degree of these (1 when
+   * there is none).
+   */
+  class MovingMeshUser
+  {
+  public:
+    virtual ~MovingMeshUser() = default;
+    /// Known after parse_parameters().
+    virtual unsigned int
+    geometry_degree() const = 0;
   };
 } // namespace valvefsi
 

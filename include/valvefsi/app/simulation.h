@@ -1,5 +1,5 @@
-#ifndef valvefsi_core_simulation_h
-#define valvefsi_core_simulation_h
+#ifndef valvefsi_app_simulation_h
+#define valvefsi_app_simulation_h
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
@@ -11,7 +11,7 @@
 #include <valvefsi/core/generalized_alpha.h>
 #include <valvefsi/core/input_file.h>
 #include <valvefsi/core/json_writer.h>
-#include <valvefsi/geometry/boundary_names.h>
+#include <valvefsi/core/boundary_names.h>
 #include <valvefsi/geometry/mesh_factory.h>
 
 #include <fstream>

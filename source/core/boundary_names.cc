@@ -1,62 +1,10 @@
 #include <deal.II/base/utilities.h>
 
 #include <valvefsi/core/input_error.h>
-#include <valvefsi/geometry/boundary_names.h>
+#include <valvefsi/core/boundary_names.h>
 
 namespace valvefsi
 {
-  std::vector<std::string>
-  boundary_names_in(const std::string &list)
-  {
-    std::vector<std::string> out;
-    for (const auto &item : dealii::Utilities::split_string_list(list, ','))
-      {
-        const auto colon = item.find(':');
-        const auto name  = dealii::Utilities::trim(item.substr(0, colon));
-        if (!name.empty())
-          out.push_back(name);
-      }
-    return out;
-  }
-
-
-
-  std::string
-  default_boundary_names(const std::string &generator)
-  {
-    if (dealii::Utilities::trim(generator) == "pipe")
-      return "inflow:0, outflow:1, wall:2";
-    if (dealii::Utilities::trim(generator) == "artery")
-      return "inflow:0, outflow:1, outer:2, ring:3, lumen:4";
-    if (dealii::Utilities::trim(generator) == "turek-hron")
-      return "inflow:0, outflow:1, walls:2, cylinder:3, flag:4";
-    return "";
-  }
-
-
-
-  std::string
-  boundary_names_or_default(const std::string &names,
-                            const std::string &generator)
-  {
-    return dealii::Utilities::trim(names).empty() ?
-             default_boundary_names(generator) :
-             names;
-  }
-
-
-
-  std::vector<std::string>
-  names_to_declare(const std::string &names, const std::string &generator)
-  {
-    auto out = boundary_names_in(boundary_names_or_default(names, generator));
-    if (out.empty())
-      out.push_back("<boundary name>");
-    return out;
-  }
-
-
-
   BoundaryNames::BoundaryNames(const std::string &list,
                                const std::string &section,
                                const std::string &entry)

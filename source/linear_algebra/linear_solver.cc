@@ -5,7 +5,9 @@
 #include <deal.II/lac/vector.h>
 
 #include <valvefsi/core/input_error.h>
-#include <valvefsi/fluid/fluid_linear_solver.h>
+#include <valvefsi/linear_algebra/linear_solver.h>
+
+#include <map>
 
 namespace valvefsi
 {
@@ -24,9 +26,10 @@ namespace valvefsi
       "Preconditioner",
       "auto",
       Selection("auto|ilu|amg|lu"),
-      "Preconditioner of GMRES on the monolithic stabilized matrix: 'auto' "
-      "is 'amg' for transient and 'ilu' for steady problems (the monolithic "
-      "AMG does not converge for steady saddle-point systems), 'ilu' "
+      "Preconditioner of GMRES on the component's monolithic matrix: 'auto' "
+      "is 'amg' for transient and 'ilu' for steady problems, the same rule "
+      "for every component (the fluid's monolithic AMG does not converge for "
+      "steady saddle-point systems), 'ilu' "
       "(Ifpack ILU(k), additive Schwarz over ranks), 'amg' (ML algebraic "
       "multigrid with the constant modes of all components), 'lu' (sparse LU "
       "of the matrix it was built from, reused while it pays).");
@@ -103,11 +106,22 @@ namespace valvefsi
 
 
   void
-  LinearSolverParameters::parse_parameters(dealii::ParameterHandler &prm)
+  LinearSolverParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                           const bool                steady)
   {
+    static const std::map<std::string, Preconditioner> preconditioners = {
+      {"auto", Preconditioner::automatic},
+      {"ilu", Preconditioner::ilu},
+      {"amg", Preconditioner::amg},
+      {"lu", Preconditioner::lu}};
+    static const std::map<std::string, Rebuild> rebuilds = {
+      {"always", Rebuild::always},
+      {"every step", Rebuild::every_step},
+      {"adaptive", Rebuild::adaptive}};
     prm.enter_subsection("Linear solver");
-    solver              = prm.get("Solver");
-    preconditioner      = prm.get("Preconditioner");
+    solver = prm.get("Solver") == "direct" ? Solver::direct : Solver::gmres;
+    preconditioner =
+      resolve(preconditioners.at(prm.get("Preconditioner")), steady);
     relative_tolerance  = prm.get_double("Relative tolerance");
     adaptive_tolerance  = prm.get_bool("Adaptive tolerance");
     initial_tolerance   = prm.get_double("Initial tolerance");
@@ -123,9 +137,39 @@ namespace valvefsi
     amg_threshold       = prm.get_double("AMG aggregation threshold");
     amg_w_cycle         = prm.get_bool("AMG W-cycle");
     direct_solver       = prm.get("Direct solver");
-    rebuild             = prm.get("Rebuild preconditioner");
+    rebuild             = rebuilds.at(prm.get("Rebuild preconditioner"));
     rebuild_iterations  = prm.get_integer("Rebuild iterations");
     prm.leave_subsection();
+  }
+
+
+
+  LinearSolverParameters::Preconditioner
+  LinearSolverParameters::resolve(const Preconditioner choice,
+                                  const bool           steady)
+  {
+    if (choice != Preconditioner::automatic)
+      return choice;
+    return steady ? Preconditioner::ilu : Preconditioner::amg;
+  }
+
+
+
+  std::string
+  LinearSolverParameters::name(const Preconditioner choice)
+  {
+    switch (choice)
+      {
+        case Preconditioner::automatic:
+          return "auto";
+        case Preconditioner::ilu:
+          return "ilu";
+        case Preconditioner::amg:
+          return "amg";
+        case Preconditioner::lu:
+          return "lu";
+      }
+    return "?";
   }
 
 
@@ -163,7 +207,7 @@ namespace valvefsi
     struct LowRankOperator
     {
       const dealii::TrilinosWrappers::SparseMatrix      &matrix;
-      const std::vector<FluidLinearSolver::LowRankTerm> &terms;
+      const std::vector<LinearSolver::LowRankTerm> &terms;
 
       void
       vmult(dealii::TrilinosWrappers::MPI::Vector       &dst,
@@ -182,7 +226,7 @@ namespace valvefsi
     {
     public:
       WoodburyInverse(const Inverse                                     &P,
-                      const std::vector<FluidLinearSolver::LowRankTerm> &terms)
+                      const std::vector<LinearSolver::LowRankTerm> &terms)
         : P(P)
         , terms(terms)
         , k(terms.size())
@@ -223,7 +267,7 @@ namespace valvefsi
 
     private:
       const Inverse                                     &P;
-      const std::vector<FluidLinearSolver::LowRankTerm> &terms;
+      const std::vector<LinearSolver::LowRankTerm> &terms;
       const unsigned int                                 k;
       std::vector<dealii::TrilinosWrappers::MPI::Vector> Z;
       dealii::FullMatrix<double>                         S_inverse;
@@ -244,14 +288,14 @@ namespace valvefsi
 
 
 
-  FluidLinearSolver::FluidLinearSolver(const LinearSolverParameters &params)
+  LinearSolver::LinearSolver(const LinearSolverParameters &params)
     : params(params)
   {}
 
 
 
   void
-  FluidLinearSolver::set_constant_modes(
+  LinearSolver::set_constant_modes(
     const std::vector<std::vector<bool>> &modes,
     const bool                            higher_order_)
   {
@@ -262,7 +306,7 @@ namespace valvefsi
 
 
   void
-  FluidLinearSolver::invalidate()
+  LinearSolver::invalidate()
   {
     valid = false;
     preconditioner.reset();
@@ -271,11 +315,16 @@ namespace valvefsi
 
 
   void
-  FluidLinearSolver::build(const dealii::TrilinosWrappers::SparseMatrix &A)
+  LinearSolver::build(const dealii::TrilinosWrappers::SparseMatrix &A)
   {
     dealii::Timer timer;
     preconditioner.reset();
-    if (params.preconditioner == "ilu")
+    Assert(params.preconditioner !=
+             LinearSolverParameters::Preconditioner::automatic,
+           dealii::ExcMessage("Preconditioner 'auto' must be resolved by "
+                              "LinearSolverParameters::resolve()."));
+    using Preconditioner = LinearSolverParameters::Preconditioner;
+    if (params.preconditioner == Preconditioner::ilu)
       {
         auto p = std::make_unique<dealii::TrilinosWrappers::PreconditionILU>();
         p->initialize(A,
@@ -286,7 +335,7 @@ namespace valvefsi
                         params.ilu_overlap));
         preconditioner = std::move(p);
       }
-    else if (params.preconditioner == "amg")
+    else if (params.preconditioner == Preconditioner::amg)
       {
         auto p = std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
         dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
@@ -314,7 +363,7 @@ namespace valvefsi
 
 
   double
-  FluidLinearSolver::forcing_term(const unsigned int iteration,
+  LinearSolver::forcing_term(const unsigned int iteration,
                                   const double       residual,
                                   const double       previous_residual,
                                   const double       newton_tolerance)
@@ -342,8 +391,8 @@ namespace valvefsi
 
 
 
-  FluidLinearSolver::Result
-  FluidLinearSolver::iterate(const dealii::TrilinosWrappers::SparseMatrix &A,
+  LinearSolver::Result
+  LinearSolver::iterate(const dealii::TrilinosWrappers::SparseMatrix &A,
                              dealii::TrilinosWrappers::MPI::Vector        &x,
                              const dealii::TrilinosWrappers::MPI::Vector  &b,
                              const unsigned int              max_iterations,
@@ -383,8 +432,8 @@ namespace valvefsi
 
 
 
-  FluidLinearSolver::Result
-  FluidLinearSolver::solve(const dealii::TrilinosWrappers::SparseMatrix &A,
+  LinearSolver::Result
+  LinearSolver::solve(const dealii::TrilinosWrappers::SparseMatrix &A,
                            dealii::TrilinosWrappers::MPI::Vector        &x,
                            const dealii::TrilinosWrappers::MPI::Vector  &b,
                            const bool                      new_step,
@@ -392,7 +441,8 @@ namespace valvefsi
                            const std::vector<LowRankTerm> &low_rank)
   {
     relative_tolerance = tolerance;
-    if (params.solver == "direct")
+    using Rebuild = LinearSolverParameters::Rebuild;
+    if (params.solver == LinearSolverParameters::Solver::direct)
       {
         dealii::Timer                          timer;
         dealii::SolverControl                  control(1, 0);
@@ -412,9 +462,9 @@ namespace valvefsi
       }
 
     bool rebuild =
-      !valid || params.rebuild == "always" ||
-      (params.rebuild == "every step" && new_step) ||
-      (params.rebuild == "adaptive" &&
+      !valid || params.rebuild == Rebuild::always ||
+      (params.rebuild == Rebuild::every_step && new_step) ||
+      (params.rebuild == Rebuild::adaptive &&
        (last_failed || last_iterations > params.rebuild_iterations));
     if (rebuild)
       build(A);

@@ -4,7 +4,7 @@
 #include <deal.II/numerics/vector_tools_evaluate.h>
 
 #include <valvefsi/core/input_error.h>
-#include <valvefsi/postprocess/fluid_functionals.h>
+#include <valvefsi/fluid/fluid_functionals.h>
 
 #include <limits>
 

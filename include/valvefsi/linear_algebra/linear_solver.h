@@ -1,5 +1,5 @@
-#ifndef valvefsi_fluid_fluid_linear_solver_h
-#define valvefsi_fluid_fluid_linear_solver_h
+#ifndef valvefsi_linear_algebra_linear_solver_h
+#define valvefsi_linear_algebra_linear_solver_h
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/lac/trilinos_precondition.h>
@@ -14,14 +14,35 @@
 namespace valvefsi
 {
   /**
-   * Subsection "Linear solver" of the fluid: GMRES (right preconditioned,
-   * so the tolerance is on the true residual) with a preconditioner on the
-   * monolithic stabilized velocity-pressure matrix, or a direct solver.
+   * Subsection "Linear solver" (of the fluid, of the wall): GMRES (right
+   * preconditioned, so the tolerance is on the true residual) with a
+   * preconditioner on the monolithic matrix, or a direct solver. The choices
+   * are enums; the strings of the .prm are translated once, in
+   * parse_parameters(), and 'auto' is resolved there too (resolve()).
    */
   struct LinearSolverParameters
   {
-    std::string  solver              = "gmres";
-    std::string  preconditioner      = "ilu";
+    enum class Solver
+    {
+      gmres,
+      direct
+    };
+    enum class Preconditioner
+    {
+      automatic, ///< 'auto': resolved by resolve() before any solve
+      ilu,
+      amg,
+      lu
+    };
+    enum class Rebuild
+    {
+      always,
+      every_step,
+      adaptive
+    };
+
+    Solver         solver              = Solver::gmres;
+    Preconditioner preconditioner      = Preconditioner::ilu;
     double       relative_tolerance  = 1e-4;
     bool         adaptive_tolerance  = true;
     double       initial_tolerance   = 1e-2;
@@ -37,7 +58,7 @@ namespace valvefsi
     double       amg_threshold       = 0.05;
     bool         amg_w_cycle         = false;
     std::string  direct_solver       = "Amesos_Mumps";
-    std::string  rebuild             = "adaptive";
+    Rebuild      rebuild             = Rebuild::adaptive;
     unsigned int rebuild_iterations  = 50;
 
     /// @p default_solver: the default of Solver (gmres or direct).
@@ -45,8 +66,24 @@ namespace valvefsi
     declare_parameters(dealii::ParameterHandler &prm,
                        const std::string        &default_solver = "gmres");
 
+    /**
+     * Reads the subsection and resolves 'auto' (see resolve()); @p steady
+     * tells whether the problem solved is steady.
+     */
     void
-    parse_parameters(dealii::ParameterHandler &prm);
+    parse_parameters(dealii::ParameterHandler &prm, const bool steady);
+
+    /**
+     * The documented meaning of Preconditioner = auto, the same for every
+     * component: 'ilu' for steady problems (monolithic AMG does not converge
+     * for steady saddle-point systems) and 'amg' for transient ones.
+     */
+    static Preconditioner
+    resolve(const Preconditioner choice, const bool steady);
+
+    /// The .prm spelling of a preconditioner (for logs and run.json).
+    static std::string
+    name(const Preconditioner choice);
   };
 
   /**
@@ -55,7 +92,7 @@ namespace valvefsi
    * 'every step' (first Newton iteration of a step) or 'adaptive' (when the
    * previous solve needed more than Rebuild iterations or failed).
    */
-  class FluidLinearSolver
+  class LinearSolver
   {
   public:
     struct Result
@@ -72,7 +109,7 @@ namespace valvefsi
       const dealii::TrilinosWrappers::MPI::Vector *vector      = nullptr;
     };
 
-    explicit FluidLinearSolver(const LinearSolverParameters &params);
+    explicit LinearSolver(const LinearSolverParameters &params);
 
     /// Constant modes per component (for AMG), from DoFTools.
     void
