@@ -226,3 +226,14 @@ valvefsi_test(NAME fsi/turek-hron-fsi2 LABEL long COMMAND
   --set Output/Format=none --set "Time/End time=7.5"
   --oscillation "uy(A)|5|1.23e-3|80.6e-3|2.0|0.05"
   --oscillation "lift(cylinder+interface)|5|0.88|234.2|2.0|0.05")
+
+# Wall/Linear solver/Preconditioner = auto resolves as documented (AMG for a
+# transient run, not LU; unit/linear_algebra/preconditioner_auto checks the
+# rule): GMRES with it gives the direct solver's free vibration to 1e-6.
+valvefsi_test(NAME wall/preconditioner-auto LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --prm ${TPRM}/flag-free-vibration.prm --set "Time/End time=0.2"
+  --b-set "Wall/Linear solver/Solver=gmres"
+  --b-set "Wall/Linear solver/Relative tolerance=1e-10"
+  --b-set "Wall/Linear solver/Adaptive tolerance=false"
+  --output-dir ${OUT}/wall-preconditioner-auto --all 1e-6 --floor 1e-6)

@@ -2,9 +2,9 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
+#include <valvefsi/app/simulation.h>
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/core/json_writer.h>
-#include <valvefsi/app/simulation.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -18,173 +18,6 @@
 
 namespace valvefsi
 {
-  // ----------------------------------------------------------------------
-  // SceneParameters
-  // ----------------------------------------------------------------------
-  void
-  SceneParameters::declare_parameters(dealii::ParameterHandler &prm,
-                                      const std::string        &names,
-                                      const std::string        &documentation)
-  {
-    using namespace dealii::Patterns;
-    prm.enter_subsection("Scene");
-    prm.declare_entry("Dimension",
-                      "2",
-                      Integer(2, 3),
-                      "Space dimension of the scene (2 or 3).");
-    prm.declare_entry("Components",
-                      "fluid",
-                      MultipleSelection(names),
-                      "The physics components of the scene, comma-separated. "
-                      "Only these are allocated and solved. " +
-                        documentation);
-    prm.declare_entry(
-      "Constants",
-      "",
-      Anything(),
-      "Named constants usable in every expression of the scene, e.g. "
-      "'U=0.3, H=0.41' (then --set \"Scene/Constants=U=0.45, H=0.41\" "
-      "changes them for a sweep).");
-    prm.declare_entry("Output directory",
-                      "output",
-                      Anything(),
-                      "Directory of functionals.csv, run.json and the field "
-                      "output (created if missing; --output-dir overrides).");
-    prm.declare_entry("Verbosity",
-                      "normal",
-                      Selection("quiet|normal|verbose"),
-                      "'quiet': only errors; 'normal': one line per step; "
-                      "'verbose': also every Newton iteration.");
-    prm.enter_subsection("Coupling");
-    prm.declare_entry(
-      "Iterations",
-      "1",
-      Integer(1),
-      "Block-iterative coupling of a time step (Hsu et al. 2015, Sec. 4): "
-      "at most this many passes over the components (fluid with a "
-      "conforming wall, then mesh motion, ...), each solving its equations "
-      "with the others' latest iterates.");
-    prm.declare_entry(
-      "Tolerance",
-      "0",
-      Double(0),
-      "Stop the passes when the coupled residual (the fluid's full nonlinear "
-      "residual on the moved mesh) is below this fraction of the residual of "
-      "the step's predictor; 0: always make Iterations passes. The "
-      "residual of every pass is reported (verbose) and the last one in the "
-      "progress line.");
-    prm.leave_subsection();
-    prm.leave_subsection();
-
-    prm.enter_subsection("Output");
-    prm.declare_entry("Format",
-                      "vtu",
-                      Selection("vtu|xdmf|none"),
-                      "Field output: 'vtu' (VTU pieces + PVTU + PVD), 'xdmf' "
-                      "(HDF5 + XDMF), 'none'.");
-    prm.declare_entry("Interval",
-                      "1",
-                      Integer(0),
-                      "Write fields every this many steps (0: only the final "
-                      "state). Functionals are written every step.");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Geometry");
-    prm.declare_entry("Mapping degree",
-                      "0",
-                      Integer(0, 4),
-                      "Degree of the polynomial mapping of the cells (curved "
-                      "boundaries); 0 means the degree of the fluid element.");
-    prm.leave_subsection();
-  }
-
-
-
-  void
-  SceneParameters::parse_parameters(dealii::ParameterHandler &prm)
-  {
-    prm.enter_subsection("Scene");
-    dimension  = prm.get_integer("Dimension");
-    components = dealii::Utilities::split_string_list(prm.get("Components"));
-    constants  = prm.get("Constants");
-    output_directory    = prm.get("Output directory");
-    const std::string v = prm.get("Verbosity");
-    verbosity           = v == "quiet" ? 0 : (v == "normal" ? 1 : 2);
-    prm.enter_subsection("Coupling");
-    coupling_iterations = prm.get_integer("Iterations");
-    coupling_tolerance  = prm.get_double("Tolerance");
-    prm.leave_subsection();
-    prm.leave_subsection();
-    prm.enter_subsection("Output");
-    output_format   = prm.get("Format");
-    output_interval = prm.get_integer("Interval");
-    prm.leave_subsection();
-    prm.enter_subsection("Geometry");
-    mapping_degree = prm.get_integer("Mapping degree");
-    prm.leave_subsection();
-    check_input(!components.empty(),
-                "Scene",
-                "Components",
-                "at least one component is needed.");
-  }
-
-
-
-  // ----------------------------------------------------------------------
-  // FunctionalsWriter
-  // ----------------------------------------------------------------------
-  FunctionalsWriter::FunctionalsWriter(const std::string &filename,
-                                       MPI_Comm           comm)
-    : is_root(dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-  {
-    bool ok = true;
-    if (is_root)
-      {
-        out.open(filename);
-        ok = static_cast<bool>(out);
-        out << std::setprecision(12);
-      }
-    ok = dealii::Utilities::MPI::broadcast(comm, ok, 0);
-    if (!ok)
-      throw InputError("Scene",
-                       "Output directory",
-                       "cannot write the file '" + filename + "'.");
-  }
-
-
-
-  void
-  FunctionalsWriter::write(const unsigned int      step,
-                           const double            time,
-                           const FunctionalValues &values)
-  {
-    last_values = values;
-    if (!is_root)
-      return;
-    if (!header_written)
-      {
-        out << "step,time";
-        for (const auto &v : values)
-          out << "," << v.first;
-        out << "\n";
-        header_written = true;
-      }
-    out << step << "," << time;
-    for (const auto &v : values)
-      out << "," << v.second;
-    out << std::endl;
-  }
-
-
-
-  const FunctionalValues &
-  FunctionalsWriter::last() const
-  {
-    return last_values;
-  }
-
-
-
   // ----------------------------------------------------------------------
   // Simulation
   // ----------------------------------------------------------------------
@@ -283,22 +116,19 @@ namespace valvefsi
         components.push_back(it->second.create(*context));
         components.back()->parse_parameters(prm);
       }
+    // The scene's order of components (setup, output, functionals columns):
+    // by block of the block iteration, mesh motion, flow, structure, and
+    // in the order of Scene/Components within a block.
     std::stable_sort(components.begin(),
                      components.end(),
                      [](const auto &a, const auto &b) {
-                       return a->order() < b->order();
+                       return a->block() < b->block();
                      });
     std::vector<Component<dim> *> all;
     for (auto &c : components)
       all.push_back(c.get());
     for (auto &c : components)
       c->connect(all);
-    solve_sequence = all;
-    std::stable_sort(solve_sequence.begin(),
-                     solve_sequence.end(),
-                     [](const auto *a, const auto *b) {
-                       return a->solve_order() < b->solve_order();
-                     });
     for (auto &c : components)
       c->setup();
   }
@@ -441,10 +271,9 @@ namespace valvefsi
 
 
   template <int dim>
-  int
-  Simulation<dim>::run()
+  void
+  Simulation<dim>::open_outputs()
   {
-    dealii::ConditionalOStream pout(std::cout, is_root && scene.verbosity >= 1);
     // Root-only I/O: all ranks learn whether it worked, so that a failure
     // stops every rank with the same message instead of leaving the others
     // waiting in a collective call.
@@ -462,6 +291,29 @@ namespace valvefsi
       throw InputError("Scene", "Output directory", io_error);
     functionals_writer = std::make_unique<FunctionalsWriter>(
       scene.output_directory + "/functionals.csv", comm);
+  }
+
+
+
+  template <int dim>
+  void
+  Simulation<dim>::write_fields(const unsigned int index,
+                                const std::string &suffix)
+  {
+    if (scene.output_format == OutputFormat::none)
+      return;
+    for (auto &c : components)
+      c->write_output(index, current_time, suffix);
+  }
+
+
+
+  template <int dim>
+  int
+  Simulation<dim>::run()
+  {
+    dealii::ConditionalOStream pout(std::cout, is_root && scene.verbosity >= 1);
+    open_outputs();
 
     unsigned long long total_dofs = 0;
     for (const auto &c : components)
@@ -475,212 +327,16 @@ namespace valvefsi
          << dealii::Utilities::MPI::n_mpi_processes(comm) << " MPI rank(s)"
          << std::endl;
 
-    std::string status  = "completed";
-    std::string message = "";
-    int         code    = exit_completed;
-    current_time        = time_params.start_time;
-
+    RunStatus status;
+    current_time = time_params.start_time;
     try
       {
         for (auto &c : components)
           c->initialize(time_params.start_time);
-
         if (time_params.mode == TimeParameters::Mode::steady)
-          {
-            TimeStepInfo step;
-            step.steady = true;
-            step.step   = 1;
-            step.t_old = step.t_new = time_params.start_time;
-            for (auto &c : components)
-              {
-                const auto r = c->solve_steady();
-                nonlinear_iterations += r.nonlinear_iterations;
-                linear_iterations += r.linear_iterations;
-                pout << "steady " << c->name() << ": " << r.nonlinear_iterations
-                     << " Newton iterations, " << r.linear_iterations
-                     << " linear iterations, |R| " << std::scientific
-                     << std::setprecision(2) << r.initial_residual << " -> "
-                     << r.final_residual << std::defaultfloat << std::endl;
-                if (!r.accepted)
-                  {
-                    status  = "diverged";
-                    message = r.message;
-                    code    = exit_diverged;
-                  }
-              }
-            steps_done = 1;
-            record(step);
-            if (scene.output_format != "none")
-              for (auto &c : components)
-                c->write_output(0,
-                                current_time,
-                                code == exit_completed ? "" : "_last_good");
-          }
+          run_steady(status);
         else
-          {
-            const GeneralizedAlpha scheme(time_params.rho_infinity);
-            const double           dt  = time_params.time_step;
-            const unsigned int n_steps = static_cast<unsigned int>(std::ceil(
-              (time_params.end_time - time_params.start_time) / dt - 1e-8));
-            unsigned int       output_index = 0;
-            if (scene.output_format != "none" && scene.output_interval > 0)
-              {
-                for (auto &c : components)
-                  c->write_output(output_index, current_time, "");
-                ++output_index;
-              }
-            dealii::Timer loop_timer;
-            for (unsigned int n = 1; n <= n_steps; ++n)
-              {
-                if (time_params.max_steps > 0 && n > time_params.max_steps)
-                  break;
-                dealii::Timer step_timer;
-                TimeStepInfo  step;
-                step.steady = false;
-                step.step   = n;
-                step.t_old  = current_time;
-                // the last step ends exactly at the end time
-                step.t_new  = std::min(time_params.start_time + n * dt,
-                                      time_params.end_time);
-                step.dt     = step.t_new - step.t_old;
-                step.scheme = scheme;
-                step.final  = n == n_steps || n == time_params.max_steps;
-                SolveReport failed;
-                bool        ok = true;
-                for (auto &c : components)
-                  {
-                    const auto r = c->predict(step);
-                    if (!r.accepted && ok)
-                      {
-                        ok     = false;
-                        failed = r;
-                      }
-                  }
-                unsigned int newton = 0, lin = 0, passes = 0;
-                double       res = 0, coupled = -1, reference = -1;
-                for (unsigned int k = 1; ok && k <= scene.coupling_iterations;
-                     ++k)
-                  {
-                    ++passes;
-                    for (auto *c : solve_sequence)
-                      {
-                        const auto r = c->solve_step(step);
-                        newton += r.nonlinear_iterations;
-                        lin += r.linear_iterations;
-                        if (r.nonlinear_iterations > 0)
-                          res = r.final_residual;
-                        if (k == 1 && r.initial_residual > reference)
-                          reference = r.initial_residual;
-                        // Unconverged steps may be accepted by the component
-                        // (Nonlinear solver/Accept unconverged steps).
-                        if (!r.accepted)
-                          {
-                            ok     = false;
-                            failed = r;
-                            break;
-                          }
-                      }
-                    if (!ok || scene.coupling_iterations == 1)
-                      break;
-                    // the coupled residual after the mesh moved
-                    coupled = 0;
-                    for (auto *c : solve_sequence)
-                      {
-                        const double r = c->coupling_residual(step);
-                        if (r >= 0)
-                          coupled += r * r;
-                      }
-                    coupled = std::sqrt(coupled);
-                    if (scene.verbosity >= 2)
-                      pout << "    coupling pass " << k
-                           << ": |R| = " << std::scientific
-                           << std::setprecision(3) << coupled << " ("
-                           << coupled / reference << " of the predictor's)"
-                           << std::defaultfloat << std::endl;
-                    if (!std::isfinite(coupled))
-                      {
-                        ok             = false;
-                        failed.message = "the coupled residual is not a "
-                                         "number";
-                        break;
-                      }
-                    if (scene.coupling_tolerance > 0 &&
-                        coupled <= scene.coupling_tolerance * reference)
-                      break;
-                  }
-                coupling_passes += passes;
-                last_passes           = passes;
-                last_coupled_residual = reference > 0 ? coupled / reference : 0;
-                nonlinear_iterations += newton;
-                linear_iterations += lin;
-                if (!ok)
-                  {
-                    status  = "diverged";
-                    message = "step " + std::to_string(n) +
-                              " (t = " + std::to_string(step.t_new) +
-                              "): " + failed.message;
-                    code = exit_diverged;
-                    pout << "valvefsi: " << message
-                         << "; writing the last good state (t = "
-                         << std::defaultfloat << std::setprecision(6)
-                         << current_time << ")" << std::endl;
-                    for (auto &c : components)
-                      c->reject_step();
-                    if (scene.output_format != "none")
-                      for (auto &c : components)
-                        c->write_output(output_index,
-                                        current_time,
-                                        "_last_good");
-                    break;
-                  }
-                for (auto &c : components)
-                  c->accept_step(step);
-                current_time = step.t_new;
-                steps_done   = n;
-                record(step);
-                pout << "step " << std::setw(5) << n << "/" << n_steps
-                     << "  t = " << std::setprecision(6) << std::defaultfloat
-                     << step.t_new << "  Newton " << newton << "  linear "
-                     << lin << "  |R| " << std::scientific
-                     << std::setprecision(2) << res << std::defaultfloat;
-                if (scene.coupling_iterations > 1)
-                  pout << "  coupling " << passes << " |R_c| "
-                       << std::scientific << std::setprecision(2)
-                       << coupled / reference << std::defaultfloat;
-                pout << "  " << std::fixed << std::setprecision(2)
-                     << step_timer.wall_time() << " s" << std::defaultfloat;
-                for (const auto &c : components)
-                  {
-                    const std::string summary = c->step_summary();
-                    if (!summary.empty())
-                      pout << "  " << summary;
-                  }
-                {
-                  // estimated time to the end from the mean time per step
-                  const double elapsed = loop_timer.wall_time();
-                  const double left    = elapsed / n *
-                                      (std::min(n_steps,
-                                                time_params.max_steps > 0 ?
-                                                  time_params.max_steps :
-                                                  n_steps) -
-                                       n);
-                  const unsigned int secs = static_cast<unsigned int>(left);
-                  pout << "  ETA " << secs / 3600 << "h" << std::setw(2)
-                       << std::setfill('0') << (secs / 60) % 60 << "m"
-                       << std::setw(2) << secs % 60 << "s" << std::setfill(' ')
-                       << std::endl;
-                }
-                if (scene.output_format != "none" &&
-                    ((scene.output_interval > 0 &&
-                      n % scene.output_interval == 0) ||
-                     step.final))
-                  {
-                    for (auto &c : components)
-                      c->write_output(output_index, current_time, "");
-                    ++output_index;
-                  }
-              }
-          }
+          run_transient(status);
       }
     catch (const std::exception &e)
       {
@@ -691,12 +347,167 @@ namespace valvefsi
         throw;
       }
 
-    write_run_json(status, message);
-    pout << "valvefsi: " << status << " after " << steps_done << " step(s), "
-         << std::fixed << std::setprecision(1)
+    write_run_json(status.status, status.message);
+    pout << "valvefsi: " << status.status << " after " << steps_done
+         << " step(s), " << std::fixed << std::setprecision(1)
          << dealii::Utilities::MPI::max(wall_timer.wall_time(), comm)
          << " s; results in " << scene.output_directory << "/" << std::endl;
-    return code;
+    return status.code;
+  }
+
+
+
+  template <int dim>
+  void
+  Simulation<dim>::run_steady(RunStatus &status)
+  {
+    dealii::ConditionalOStream pout(std::cout, is_root && scene.verbosity >= 1);
+    TimeStepInfo               step;
+    step.steady = true;
+    step.step   = 1;
+    step.t_old = step.t_new = time_params.start_time;
+    for (auto &c : components)
+      {
+        const auto r = c->solve_steady();
+        nonlinear_iterations += r.nonlinear_iterations;
+        linear_iterations += r.linear_iterations;
+        pout << "steady " << c->name() << ": " << r.nonlinear_iterations
+             << " Newton iterations, " << r.linear_iterations
+             << " linear iterations, |R| " << std::scientific
+             << std::setprecision(2) << r.initial_residual << " -> "
+             << r.final_residual << std::defaultfloat << std::endl;
+        if (!r.accepted)
+          status.diverged(r.message);
+      }
+    steps_done = 1;
+    record(step);
+    write_fields(0, status.code == exit_completed ? "" : "_last_good");
+  }
+
+
+
+  template <int dim>
+  void
+  Simulation<dim>::run_transient(RunStatus &status)
+  {
+    dealii::ConditionalOStream pout(std::cout, is_root && scene.verbosity >= 1);
+    const GeneralizedAlpha     scheme(time_params.rho_infinity);
+    const double               dt      = time_params.time_step;
+    const unsigned int         n_steps = static_cast<unsigned int>(
+      std::ceil((time_params.end_time - time_params.start_time) / dt - 1e-8));
+    const unsigned int last_step = time_params.max_steps > 0 ?
+                                     std::min(n_steps, time_params.max_steps) :
+                                     n_steps;
+
+    std::vector<Component<dim> *> all;
+    for (auto &c : components)
+      all.push_back(c.get());
+    typename BlockIteration<dim>::Settings settings;
+    settings.max_passes = scene.coupling_iterations;
+    settings.tolerance  = scene.coupling_tolerance;
+    settings.verbosity  = scene.verbosity;
+    settings.is_root    = is_root;
+    BlockIteration<dim> iteration(all, settings);
+
+    unsigned int output_index = 0;
+    if (scene.output_interval > 0)
+      {
+        write_fields(output_index, "");
+        if (scene.output_format != OutputFormat::none)
+          ++output_index;
+      }
+    dealii::Timer loop_timer;
+    for (unsigned int n = 1; n <= last_step; ++n)
+      {
+        dealii::Timer step_timer;
+        TimeStepInfo  step;
+        step.steady = false;
+        step.step   = n;
+        step.t_old  = current_time;
+        // the last step ends exactly at the end time
+        step.t_new =
+          std::min(time_params.start_time + n * dt, time_params.end_time);
+        step.dt     = step.t_new - step.t_old;
+        step.scheme = scheme;
+        step.final  = n == n_steps || n == time_params.max_steps;
+
+        const auto outcome = iteration.advance(step);
+        coupling_passes += outcome.passes;
+        last_passes           = outcome.passes;
+        last_coupled_residual = outcome.coupled_residual;
+        nonlinear_iterations += outcome.nonlinear_iterations;
+        linear_iterations += outcome.linear_iterations;
+        if (!outcome.ok)
+          {
+            status.diverged("step " + std::to_string(n) +
+                            " (t = " + std::to_string(step.t_new) +
+                            "): " + outcome.failed.message);
+            pout << "valvefsi: " << status.message
+                 << "; writing the last good state (t = " << std::defaultfloat
+                 << std::setprecision(6) << current_time << ")" << std::endl;
+            for (auto &c : components)
+              c->reject_step();
+            write_fields(output_index, "_last_good");
+            return;
+          }
+        for (auto &c : components)
+          c->accept_step(step);
+        current_time = step.t_new;
+        steps_done   = n;
+        record(step);
+        print_progress(step,
+                       outcome,
+                       n_steps,
+                       last_step,
+                       step_timer.wall_time(),
+                       loop_timer.wall_time());
+        if ((scene.output_interval > 0 && n % scene.output_interval == 0) ||
+            step.final)
+          {
+            write_fields(output_index, "");
+            if (scene.output_format != OutputFormat::none)
+              ++output_index;
+          }
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  Simulation<dim>::print_progress(
+    const TimeStepInfo                          &step,
+    const typename BlockIteration<dim>::Outcome &outcome,
+    const unsigned int                           n_steps,
+    const unsigned int                           last_step,
+    const double                                 step_time,
+    const double                                 elapsed)
+  {
+    dealii::ConditionalOStream pout(std::cout, is_root && scene.verbosity >= 1);
+    const unsigned int         n = step.step;
+    pout << "step " << std::setw(5) << n << "/" << n_steps
+         << "  t = " << std::setprecision(6) << std::defaultfloat << step.t_new
+         << "  Newton " << outcome.nonlinear_iterations << "  linear "
+         << outcome.linear_iterations << "  |R| " << std::scientific
+         << std::setprecision(2) << outcome.last_residual << std::defaultfloat;
+    if (scene.coupling_iterations > 1)
+      pout << "  coupling " << outcome.passes << " |R_c| " << std::scientific
+           << std::setprecision(2) << outcome.coupled_residual
+           << std::defaultfloat;
+    pout << "  " << std::fixed << std::setprecision(2) << step_time << " s"
+         << std::defaultfloat;
+    for (const auto &c : components)
+      {
+        const std::string summary = c->step_summary();
+        if (!summary.empty())
+          pout << "  " << summary;
+      }
+    // estimated time to the end from the mean time per step
+    const double       left = elapsed / n * (last_step - n);
+    const unsigned int secs = static_cast<unsigned int>(left);
+    pout << "  ETA " << secs / 3600 << "h" << std::setw(2) << std::setfill('0')
+         << (secs / 60) % 60 << "m" << std::setw(2) << secs % 60 << "s"
+         << std::setfill(' ') << std::endl;
   }
 
 

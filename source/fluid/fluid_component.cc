@@ -264,6 +264,15 @@ namespace valvefsi
 
 
   template <int dim>
+  void
+  FluidComponent<dim>::follow_geometry(const TimeStepInfo &step)
+  {
+    solver->follow_geometry(step);
+  }
+
+
+
+  template <int dim>
   const dealii::DoFHandler<dim> &
   FluidComponent<dim>::wall_dof_handler() const
   {

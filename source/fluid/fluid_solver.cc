@@ -960,16 +960,26 @@ namespace valvefsi
 
 
   template <int dim>
+  void
+  FluidSolver<dim>::follow_geometry(const TimeStepInfo &step)
+  {
+    follow_mesh(step);
+    // (the constraints on the moved mesh may have moved the iterate: the
+    // state at t_{n+1} and the wall's displacement follow it)
+    compute_fields(&step);
+    update_state(&step);
+  }
+
+
+
+  template <int dim>
   double
   FluidSolver<dim>::coupling_residual(const TimeStepInfo &step)
   {
-    follow_mesh(step);
+    // (recomputes the fields derived from the iterate, unchanged since
+    // follow_geometry())
     compute_fields(&step);
-    const double r = assemble_residual(&step, false);
-    // (the constraints may have moved the iterate: the state at t_{n+1}
-    // and the wall's displacement follow it)
-    update_state(&step);
-    return r;
+    return assemble_residual(&step, false);
   }
 
 

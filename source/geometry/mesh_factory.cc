@@ -101,8 +101,8 @@ namespace valvefsi
   MeshParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Geometry");
-    source              = prm.get("Source");
-    generator           = prm.get("Generator");
+    source    = prm.get("Source") == "file" ? Source::file : Source::generator;
+    generator = prm.get("Generator");
     generator_arguments = prm.get("Generator arguments");
     mesh_file           = prm.get("Mesh file");
     boundary_names      = prm.get("Boundary names");
@@ -115,9 +115,9 @@ namespace valvefsi
     prm.leave_subsection();
     prm.leave_subsection();
     pipe.parse_parameters(prm);
-    if (source == "generator")
+    if (source == Source::generator)
       boundary_names = boundary_names_or_default(boundary_names, generator);
-    check_input(source != "file" || !mesh_file.empty(),
+    check_input(source != Source::file || !mesh_file.empty(),
                 "Geometry",
                 "Mesh file",
                 "Source = file needs a Mesh file.");
@@ -184,7 +184,7 @@ namespace valvefsi
               const ExpressionConstants                         &constants)
   {
     const MeshGeneratorEntry *own =
-      params.source == "generator" ?
+      params.source == MeshParameters::Source::generator ?
         MeshGeneratorRegistry::instance().find(params.generator) :
         nullptr;
     if (own != nullptr)
@@ -194,7 +194,7 @@ namespace valvefsi
         else
           own->create_3d(tria, params);
       }
-    else if (params.source == "generator")
+    else if (params.source == MeshParameters::Source::generator)
       {
         try
           {

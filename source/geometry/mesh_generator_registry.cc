@@ -66,8 +66,8 @@ namespace valvefsi
   std::string
   default_boundary_names(const std::string &generator)
   {
-    const auto *entry =
-      MeshGeneratorRegistry::instance().find(dealii::Utilities::trim(generator));
+    const auto *entry = MeshGeneratorRegistry::instance().find(
+      dealii::Utilities::trim(generator));
     return entry != nullptr ? entry->default_boundary_names : std::string();
   }
 

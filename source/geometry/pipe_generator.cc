@@ -285,7 +285,7 @@ namespace valvefsi
       e.description = "3D O-grid tube, subsection Pipe; boundary ids 0 "
                       "inflow, 1 outflow, 2 wall";
       e.default_boundary_names = "inflow:0, outflow:1, wall:2";
-      e.create_2d = [](auto &tria, const MeshParameters &params) {
+      e.create_2d              = [](auto &tria, const MeshParameters &params) {
         make_pipe(tria, params.pipe);
       };
       e.create_3d = [](auto &tria, const MeshParameters &params) {
@@ -302,7 +302,8 @@ namespace valvefsi
         "the pipe's lumen inside a conforming wall of material id 1 when the "
         "scene has a wall component; ids 0 inflow, 1 outflow, 2 outer, 3 "
         "ring, 4 lumen";
-      e.default_boundary_names = "inflow:0, outflow:1, outer:2, ring:3, lumen:4";
+      e.default_boundary_names =
+        "inflow:0, outflow:1, outer:2, ring:3, lumen:4";
       // with a wall 'lumen' is interior, without one 'outer' and 'ring' do
       // not exist
       e.optional_surfaces = true;

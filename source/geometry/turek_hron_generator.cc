@@ -2,9 +2,9 @@
 #include <deal.II/grid/manifold_lib.h>
 #include <deal.II/grid/tria.h>
 
+#include <valvefsi/core/input_error.h>
 #include <valvefsi/geometry/mesh_factory.h>
 #include <valvefsi/geometry/mesh_generator_registry.h>
-#include <valvefsi/core/input_error.h>
 #include <valvefsi/geometry/turek_hron_generator.h>
 
 #include <cmath>

@@ -235,22 +235,13 @@ namespace valvefsi
 
 
   template <int dim>
-  unsigned int
-  MeshMotionComponent<dim>::order() const
+  Block
+  MeshMotionComponent<dim>::block() const
   {
-    // Driven by prescribed data: move the mesh before the fluid's step.
-    return 0;
-  }
-
-
-
-  template <int dim>
-  unsigned int
-  MeshMotionComponent<dim>::solve_order() const
-  {
-    // Following a conforming wall: move the mesh after the fluid-wall solve
-    // of each coupling pass.
-    return wall != nullptr ? 2 : order();
+    // Driven by data it moves the mesh in its predictor, before the fluid's
+    // step; following a conforming wall it solves after the fluid-wall
+    // block of each pass (app/block_iteration.h).
+    return Block::mesh_motion;
   }
 
 

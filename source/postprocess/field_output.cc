@@ -12,7 +12,7 @@ namespace valvefsi
   template <int dim>
   FieldOutput<dim>::FieldOutput(const std::string &directory,
                                 const std::string &basename,
-                                const std::string &format,
+                                const OutputFormat format,
                                 MPI_Comm           comm)
     : directory(directory)
     , basename(basename)
@@ -32,7 +32,7 @@ namespace valvefsi
                           const double                                 time,
                           const std::string                           &suffix)
   {
-    if (format == "none")
+    if (format == OutputFormat::none)
       return;
     std::vector<
       dealii::DataComponentInterpretation::DataComponentInterpretation>
@@ -65,7 +65,7 @@ namespace valvefsi
                            dealii::DataOut<dim>::curved_inner_cells);
 
     const std::string name = basename + suffix;
-    if (format == "vtu")
+    if (format == OutputFormat::vtu)
       {
         dealii::DataOutBase::VtkFlags flags;
         flags.time = time;

@@ -722,7 +722,7 @@ namespace valvefsi
                                       const double       time,
                                       const std::string &suffix)
     {
-      if (!is_root || context.output_format == "none")
+      if (!is_root || context.output_format == OutputFormat::none)
         return;
       output->write(shell_model,
                     params.material,

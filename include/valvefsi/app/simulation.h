@@ -5,13 +5,16 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/distributed/tria.h>
 
+#include <valvefsi/app/block_iteration.h>
+#include <valvefsi/app/functionals_writer.h>
+#include <valvefsi/app/scene_parameters.h>
+#include <valvefsi/core/boundary_names.h>
 #include <valvefsi/core/command_line.h>
 #include <valvefsi/core/component.h>
 #include <valvefsi/core/expression.h>
 #include <valvefsi/core/generalized_alpha.h>
 #include <valvefsi/core/input_file.h>
 #include <valvefsi/core/json_writer.h>
-#include <valvefsi/core/boundary_names.h>
 #include <valvefsi/geometry/mesh_factory.h>
 
 #include <fstream>
@@ -21,64 +24,6 @@
 
 namespace valvefsi
 {
-  /// Exit codes of the executable (documented in doc/design.md).
-  enum ExitCode : int
-  {
-    exit_completed   = 0,
-    exit_input_error = 1,
-    exit_diverged    = 2,
-    exit_error       = 3
-  };
-
-  /**
-   * Subsections "Scene" and "Output": which components run, named
-   * constants, where and how results are written.
-   */
-  struct SceneParameters
-  {
-    unsigned int             dimension = 2;
-    std::vector<std::string> components;
-    std::string              constants;
-    std::string              output_directory    = "output";
-    unsigned int             verbosity           = 1;
-    std::string              output_format       = "vtu";
-    unsigned int             output_interval     = 1;
-    unsigned int             mapping_degree      = 0;
-    unsigned int             coupling_iterations = 1;
-    double                   coupling_tolerance  = 0;
-
-    static void
-    declare_parameters(dealii::ParameterHandler &prm,
-                       const std::string        &component_names,
-                       const std::string        &component_documentation);
-
-    void
-    parse_parameters(dealii::ParameterHandler &prm);
-  };
-
-  /**
-   * Writes functionals.csv (on rank 0): a header line "step,time,<names>"
-   * written with the first row, then one row per call, flushed at once so
-   * that nothing is lost if a run stops.
-   */
-  class FunctionalsWriter
-  {
-  public:
-    FunctionalsWriter(const std::string &filename, MPI_Comm comm);
-
-    void
-    write(const unsigned int step, const double time, const FunctionalValues &);
-
-    const FunctionalValues &
-    last() const;
-
-  private:
-    std::ofstream    out;
-    bool             header_written = false;
-    FunctionalValues last_values;
-    bool             is_root;
-  };
-
   /**
    * A scene: the mesh, the components it names, and the time loop that
    * drives them (doc/design.md section 1). It holds the scene-level objects
@@ -103,6 +48,48 @@ namespace valvefsi
     run();
 
   private:
+    /// How the run ends: status of run.json and exit code.
+    struct RunStatus
+    {
+      std::string status  = "completed";
+      std::string message = "";
+      int         code    = exit_completed;
+
+      void
+      diverged(const std::string &why)
+      {
+        status  = "diverged";
+        message = why;
+        code    = exit_diverged;
+      }
+    };
+
+    /// Create the output directory and functionals.csv (collective).
+    void
+    open_outputs();
+
+    /// One solve of every component (Time/Mode = steady).
+    void
+    run_steady(RunStatus &status);
+
+    /// The time loop: per step the block iteration (BlockIteration), then
+    /// accept or reject, functionals, progress line, field output.
+    void
+    run_transient(RunStatus &status);
+
+    /// The progress line of an accepted step.
+    void
+    print_progress(const TimeStepInfo                          &step,
+                   const typename BlockIteration<dim>::Outcome &outcome,
+                   const unsigned int                           n_steps,
+                   const unsigned int                           last_step,
+                   const double                                 step_time,
+                   const double                                 elapsed);
+
+    /// Field output of every component (nothing for Output/Format = none).
+    void
+    write_fields(const unsigned int index, const std::string &suffix);
+
     /// Collective: gathers DoFs, timings, memory over all ranks.
     void
     write_run_json(const std::string &status, const std::string &message);
@@ -149,9 +136,7 @@ namespace valvefsi
     double             current_time         = 0;
     unsigned long      nonlinear_iterations = 0;
     unsigned long long coupling_passes      = 0;
-    /// components in the order of their solve_step() calls
-    std::vector<Component<dim> *> solve_sequence;
-    unsigned long                 linear_iterations = 0;
+    unsigned long      linear_iterations    = 0;
   };
 
   /// Print every parameter (with the values of @p input) to stdout.

@@ -6,11 +6,12 @@
 #include <deal.II/distributed/tria.h>
 #include <deal.II/fe/mapping.h>
 
+#include <valvefsi/core/boundary_names.h>
 #include <valvefsi/core/expression.h>
 #include <valvefsi/core/generalized_alpha.h>
 #include <valvefsi/core/input_file.h>
+#include <valvefsi/core/output_format.h>
 #include <valvefsi/core/registry.h>
-#include <valvefsi/core/boundary_names.h>
 
 #include <map>
 #include <memory>
@@ -55,10 +56,28 @@ namespace valvefsi
     const TimeParameters                              &time;
     std::string          input_directory; ///< of the .prm
     std::string          output_directory;
-    std::string          output_format;  ///< vtu|xdmf|none
+    OutputFormat         output_format;
     unsigned int         mapping_degree; ///< 0: component's choice
     dealii::TimerOutput &timer;
     unsigned int         verbosity;
+  };
+
+  /**
+   * The blocks of the block iteration of a time step (Hsu et al. 2015,
+   * Sec. 2.5), in the order in which the scene drives its components
+   * through setup, output and functionals:
+   * - mesh_motion: moves the fluid's mesh; moved by data, it is at t_{n+1}
+   *   after its predictor, before the others predict on it; following a
+   *   conforming wall, it solves after the flow block in every pass;
+   * - flow: the fluid with a conforming wall (one velocity field), or a
+   *   wall alone;
+   * - structure: the shells.
+   */
+  enum class Block
+  {
+    mesh_motion,
+    flow,
+    structure
   };
 
   /**
@@ -77,31 +96,34 @@ namespace valvefsi
     name() const = 0;
 
     /**
-     * Components are driven in increasing order() (stable for equal
-     * values): a mesh motion driven by prescribed data moves the mesh
-     * before the fluid predicts its step on it.
+     * The block of the step's block iteration this component belongs to
+     * (app/block_iteration.h names the blocks in its list of actions).
      */
-    virtual unsigned int
-    order() const
+    virtual Block
+    block() const
     {
-      return 1;
+      return Block::flow;
     }
 
     /**
-     * The order of the calls of solve_step() within a coupling iteration
-     * (default: order()). A mesh motion that follows a conforming wall
-     * moves the mesh after the fluid-wall solve.
+     * Block iteration: after a pass, take up the geometry and the other
+     * blocks' iterates of that pass (the fluid moves to the mesh the mesh
+     * motion has just computed and re-imposes its boundary values there).
+     * The default has nothing to follow.
      */
-    virtual unsigned int
-    solve_order() const
+    virtual void
+    follow_geometry(const TimeStepInfo &step)
     {
-      return order();
+      (void)step;
     }
 
     /**
-     * Block-iterative coupling: the norm of this component's residual for
-     * the current iterates of all components (after the last block moved
-     * the mesh); negative: the component has no coupled residual.
+     * Block iteration: the norm of this component's residual for the
+     * current iterates of all components, after follow_geometry();
+     * negative: the component has no coupled residual. It changes no state
+     * (only caches derived from the iterates). The block iteration divides
+     * it by this component's initial residual of the step (the predictor's,
+     * SolveReport::initial_residual of the first pass).
      */
     virtual double
     coupling_residual(const TimeStepInfo &step)

@@ -3,10 +3,9 @@
 
 #include <deal.II/base/types.h>
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/trilinos_vector.h>
-
-#include <deal.II/fe/fe_values.h>
 
 #include <valvefsi/coupling/wall_boundary_data.h>
 

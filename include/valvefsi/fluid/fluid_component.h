@@ -81,6 +81,9 @@ namespace valvefsi
     double
     coupling_residual(const TimeStepInfo &step) override;
 
+    void
+    follow_geometry(const TimeStepInfo &step) override;
+
     // WallKinematics (conforming FSI)
     const dealii::DoFHandler<dim> &
     wall_dof_handler() const override;

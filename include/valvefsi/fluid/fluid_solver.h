@@ -172,9 +172,17 @@ namespace valvefsi
     wall_displacement() const;
 
     /**
+     * Take up the geometry of the last coupling pass: move to the mesh's
+     * current configuration (if it changed), re-impose the boundary values
+     * there and update the state at t_{n+1} from the iterate.
+     */
+    void
+    follow_geometry(const TimeStepInfo &step);
+
+    /**
      * The l2 norm of the residual of the current iterate of step @p step on
-     * the current configuration (after the mesh moved): the measure of the
-     * block-iterative coupling.
+     * the current configuration (after follow_geometry()): the measure of
+     * the block-iterative coupling. Changes no state.
      */
     double
     coupling_residual(const TimeStepInfo &step);

@@ -4,8 +4,8 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/distributed/tria.h>
 
-#include <valvefsi/core/expression.h>
 #include <valvefsi/core/boundary_names.h>
+#include <valvefsi/core/expression.h>
 #include <valvefsi/geometry/pipe_generator.h>
 
 #include <string>
@@ -18,7 +18,13 @@ namespace valvefsi
    */
   struct MeshParameters
   {
-    std::string    source = "generator"; ///< "generator" or "file"
+    /// Geometry/Source
+    enum class Source
+    {
+      generator,
+      file
+    };
+    Source         source = Source::generator;
     std::string    generator;
     std::string    generator_arguments;
     std::string    mesh_file;

@@ -72,11 +72,8 @@ namespace valvefsi
     std::string
     name() const override;
 
-    unsigned int
-    order() const override;
-
-    unsigned int
-    solve_order() const override;
+    Block
+    block() const override;
 
     void
     connect(const std::vector<Component<dim> *> &components) override;

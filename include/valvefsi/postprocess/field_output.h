@@ -6,6 +6,8 @@
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <valvefsi/core/output_format.h>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,7 +26,7 @@ namespace valvefsi
   public:
     FieldOutput(const std::string &directory,
                 const std::string &basename,
-                const std::string &format,
+                const OutputFormat format,
                 MPI_Comm           comm);
 
     /**
@@ -43,7 +45,7 @@ namespace valvefsi
   private:
     std::string                                 directory;
     std::string                                 basename;
-    std::string                                 format;
+    OutputFormat                                format;
     MPI_Comm                                    comm;
     std::vector<std::pair<double, std::string>> pvd_records;
     std::vector<dealii::XDMFEntry>              xdmf_entries;

@@ -42,10 +42,10 @@ namespace valvefsi
         return "shell";
       }
 
-      unsigned int
-      order() const override
+      Block
+      block() const override
       {
-        return 3;
+        return Block::structure;
       }
 
       void
