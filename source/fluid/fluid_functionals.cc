@@ -13,12 +13,6 @@ namespace valvefsi
   namespace
   {
     const std::string section = "Fluid/Functionals";
-
-    std::string
-    trim(const std::string &s)
-    {
-      return dealii::Utilities::trim(s);
-    }
   } // namespace
 
 
@@ -178,7 +172,7 @@ namespace valvefsi
       }
     const auto direction = [&](const std::string &text,
                                const std::string &entry) {
-      const dealii::Point<dim> p = parse_point(text, entry);
+      const auto p = parse_point<dim>(text, section, entry);
       check_input(p.norm() > 0, section, entry, "must not be zero.");
       return dealii::Tensor<1, dim>(p / p.norm());
     };
@@ -186,48 +180,12 @@ namespace valvefsi
     lift_dir = direction(params.lift_direction, "Lift direction");
 
     // Named points "[name:] x, y(, z)" or pairs "[name:] A | B"
-    const auto parse_named = [&](const std::string &list,
-                                 const std::string &entry,
-                                 const std::string &prefix,
-                                 const unsigned int n_points) {
-      std::vector<NamedPoints> out;
-      unsigned int             counter = 0;
-      for (const auto &item : dealii::Utilities::split_string_list(list, ';'))
-        {
-          if (item.empty())
-            continue;
-          NamedPoints np;
-          std::string coords = item;
-          const auto  colon  = item.find(':');
-          if (colon != std::string::npos)
-            {
-              np.name = trim(item.substr(0, colon));
-              coords  = item.substr(colon + 1);
-            }
-          else
-            np.name = prefix + std::to_string(++counter);
-          const auto parts = dealii::Utilities::split_string_list(coords, '|');
-          check_input(parts.size() == n_points,
-                      section,
-                      entry,
-                      n_points == 2 ?
-                        "expected two points separated by '|' in '" + item +
-                          "'." :
-                        "expected one point in '" + item + "'.");
-          for (const auto &p : parts)
-            np.points.push_back(parse_point(p, entry));
-          out.push_back(np);
-        }
-      return out;
-    };
-    pressure_points =
-      parse_named(params.pressure_points, "Pressure points", "p_", 1);
-    pressure_differences = parse_named(params.pressure_differences,
-                                       "Pressure differences",
-                                       "dp_",
-                                       2);
-    velocity_points =
-      parse_named(params.velocity_points, "Velocity points", "u_", 1);
+    pressure_points = parse_point_list<dim>(
+      params.pressure_points, section, "Pressure points", 1, "p_");
+    pressure_differences = parse_point_list<dim>(
+      params.pressure_differences, section, "Pressure differences", 2, "dp_");
+    velocity_points = parse_point_list<dim>(
+      params.velocity_points, section, "Velocity points", 1, "u_");
     for (const auto &np : pressure_points)
       all_points.insert(all_points.end(), np.points.begin(), np.points.end());
     for (const auto &np : pressure_differences)
@@ -270,39 +228,6 @@ namespace valvefsi
                                                   section + "/Exact solution",
                                                   "Velocity");
       }
-  }
-
-
-
-  template <int dim>
-  dealii::Point<dim>
-  FluidFunctionals<dim>::parse_point(const std::string &text,
-                                     const std::string &entry) const
-  {
-    const auto parts = dealii::Utilities::split_string_list(text, ',');
-    check_input(parts.size() == dim,
-                section,
-                entry,
-                "expected " + std::to_string(dim) +
-                  " coordinates separated by ',' but found '" + text + "'.");
-    dealii::Point<dim> p;
-    for (unsigned int d = 0; d < dim; ++d)
-      {
-        try
-          {
-            std::size_t pos = 0;
-            p[d]            = std::stod(parts[d], &pos);
-            check_input(pos == parts[d].size(), section, entry, "");
-          }
-        catch (const std::exception &)
-          {
-            throw InputError(section,
-                             entry,
-                             "'" + parts[d] + "' in '" + text +
-                               "' is not a number.");
-          }
-      }
-    return p;
   }
 
 

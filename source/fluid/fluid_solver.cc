@@ -4,12 +4,14 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values_extractors.h>
-#include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <valvefsi/core/input_error.h>
+#include <valvefsi/core/point_list.h>
+#include <valvefsi/coupling/dof_map.h>
+#include <valvefsi/coupling/wall_dof_classification.h>
 #include <valvefsi/fluid/fluid_solver.h>
+#include <valvefsi/linear_algebra/trilinos_setup.h>
 
 #include <cmath>
 #include <iomanip>
@@ -46,12 +48,34 @@ namespace valvefsi
   void
   FluidSolver<dim>::setup()
   {
-    const MPI_Comm comm = context.mpi_communicator;
+    distribute_dofs();
+    if (wall != nullptr)
+      classify_wall_dofs();
+    has_pin = params.pressure_constraint == "point";
+    if (has_pin)
+      pinned_dof = find_pressure_pin();
+    make_zero_constraints();
+    setup_system();
+
+    fluid_assembler = std::make_unique<FluidAssembler<dim>>(
+      params, *geometry.step, dofs, const_bcs, context.constants);
+    fluid_assembler->set_wall(wall, geometry.reference);
+    constraints_time = -1e300;
+
+    if (geometry.kinematics != nullptr)
+      setup_mesh_velocity();
+  }
+
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::distribute_dofs()
+  {
     dofs.distribute_dofs(fe);
     dealii::DoFRenumbering::Cuthill_McKee(dofs);
     owned    = dofs.locally_owned_dofs();
     relevant = dealii::DoFTools::extract_locally_relevant_dofs(dofs);
-    const dealii::FEValuesExtractors::Vector velocities(0);
     const dealii::FEValuesExtractors::Scalar pressure(dim);
     owned_pressure =
       dealii::DoFTools::extract_dofs(dofs, fe.component_mask(pressure));
@@ -63,171 +87,122 @@ namespace valvefsi
     hanging.reinit(relevant);
     dealii::DoFTools::make_hanging_node_constraints(dofs, hanging);
     hanging.close();
+  }
 
-    if (wall != nullptr)
-      {
-        check_input(context.time.mode == TimeParameters::Mode::transient,
-                    "Time",
-                    "Mode",
-                    "a scene with a fluid and a wall is solved in time (the "
-                    "wall's displacement is integrated from the velocity); "
-                    "use Mode = transient and run to a steady state.");
-        // Unknowns touched by some fluid cell / some wall cell, summed over
-        // the owners of those cells (consistent on every rank).
-        dealii::TrilinosWrappers::MPI::Vector touched_fluid;
-        touched_fluid.reinit(owned, relevant, comm, true);
-        dealii::TrilinosWrappers::MPI::Vector touched_wall;
-        touched_wall.reinit(owned, relevant, comm, true);
-        std::vector<dealii::types::global_dof_index> local(
-          fe.n_dofs_per_cell());
-        for (const auto &cell : dofs.active_cell_iterators())
-          if (cell->is_locally_owned())
-            {
-              cell->get_dof_indices(local);
-              const bool is_wall = wall->is_wall_cell(cell->material_id());
-              auto      &v       = is_wall ? touched_wall : touched_fluid;
-              for (const auto i : local)
-                {
-                  v[i] += 1.0;
-                  // the masters of a wall cell's hanging unknowns carry the
-                  // wall's motion too (a coarser fluid neighbour's face)
-                  if (is_wall && hanging.is_constrained(i))
-                    for (const auto &e : *hanging.get_constraint_entries(i))
-                      v[e.first] += 1.0;
-                }
-            }
-        touched_fluid.compress(dealii::VectorOperation::add);
-        touched_wall.compress(dealii::VectorOperation::add);
-        dealii::TrilinosWrappers::MPI::Vector fluid_marks(owned,
-                                                          relevant,
-                                                          comm);
-        fluid_marks = touched_fluid;
-        wall_zero_dofs.clear();
-        for (const auto i : relevant)
-          if (fluid_marks[i] == 0.0)
-            wall_zero_dofs.push_back(i); // (the pressure ones below)
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::classify_wall_dofs()
+  {
+    check_input(context.time.mode == TimeParameters::Mode::transient,
+                "Time",
+                "Mode",
+                "a scene with a fluid and a wall is solved in time (the "
+                "wall's displacement is integrated from the velocity); "
+                "use Mode = transient and run to a steady state.");
+    const WallDofClassification<dim> classification(dofs,
+                                                    hanging,
+                                                    *wall,
+                                                    *geometry.reference,
+                                                    owned,
+                                                    relevant,
+                                                    context.mpi_communicator);
+    wall_zero_dofs = classification.zero_dofs();
+    non_wall_local = classification.non_wall_owned_positions();
+
+    // Boundaries without fluid faces belong to the wall: the fluid drops
+    // its conditions there. Where there are fluid faces, the fluid's
+    // condition holds and the wall's must be 'free'.
+    std::vector<dealii::types::boundary_id> ids;
+    for (const auto &b : bcs)
+      ids.push_back(b.first);
+    const std::vector<bool> has_fluid_face =
+      classification.have_fluid_faces(ids);
+    for (unsigned int k = 0; k < ids.size(); ++k)
+      if (!has_fluid_face[k])
         {
-          // keep the pressure unknowns among them
-          std::vector<bool> is_pressure(relevant.n_elements(), false);
-          for (const auto &cell : dofs.active_cell_iterators())
-            if (!cell->is_artificial())
-              {
-                cell->get_dof_indices(local);
-                for (unsigned int i = 0; i < local.size(); ++i)
-                  if (fe.system_to_component_index(i).first == dim)
-                    is_pressure[relevant.index_within_set(local[i])] = true;
-              }
-          std::vector<dealii::types::global_dof_index> kept;
-          for (const auto i : wall_zero_dofs)
-            if (is_pressure[relevant.index_within_set(i)])
-              kept.push_back(i);
-          wall_zero_dofs.swap(kept);
+          bcs.erase(ids[k]);
+          const_bcs.erase(ids[k]);
         }
-        // and the velocity unknowns of Wall/Fixed region (fixed in time)
-        for (const auto i : fixed_region_dofs<dim>(
-               dofs,
-               *geometry.reference,
-               wall->boundary_data(),
-               [this](const dealii::types::material_id id) {
-                 return wall->is_wall_cell(id);
-               }))
-          wall_zero_dofs.push_back(i);
-        // owned velocity unknowns of no wall cell: zero wall displacement
-        non_wall_local.clear();
-        for (const auto i : owned)
-          if (touched_wall[i] == 0.0)
-            non_wall_local.push_back(owned.index_within_set(i));
-        // Boundaries without fluid faces belong to the wall.
-        std::vector<double>                     has_fluid_face;
-        std::vector<dealii::types::boundary_id> ids;
-        for (const auto &b : bcs)
-          ids.push_back(b.first);
-        has_fluid_face.assign(ids.size(), 0.0);
-        for (const auto &cell : dofs.active_cell_iterators())
-          if (cell->is_locally_owned() && cell->at_boundary() &&
-              !wall->is_wall_cell(cell->material_id()))
-            for (const auto f : cell->face_indices())
-              if (cell->face(f)->at_boundary())
-                for (unsigned int k = 0; k < ids.size(); ++k)
-                  if (ids[k] == cell->face(f)->boundary_id())
-                    has_fluid_face[k] = 1.0;
-        dealii::Utilities::MPI::max(has_fluid_face, comm, has_fluid_face);
-        for (unsigned int k = 0; k < ids.size(); ++k)
-          if (has_fluid_face[k] == 0.0)
-            {
-              bcs.erase(ids[k]);
-              const_bcs.erase(ids[k]);
-            }
-          else
-            {
-              const auto &data = wall->boundary_data();
-              check_input(data.displacement.count(ids[k]) == 0 &&
-                            data.slide.count(ids[k]) == 0,
-                          "Wall/Boundary conditions/" +
-                            context.boundary_names.name_of(ids[k]),
-                          "Type",
-                          "this boundary has faces of fluid cells, which "
-                          "follow the fluid's condition; a wall condition "
-                          "applies only to boundaries of wall cells alone "
-                          "(leave it 'free').");
-            }
-      }
-
-    // Pressure pin: the pressure node closest to the given point.
-    has_pin = params.pressure_constraint == "point";
-    if (has_pin)
-      {
-        const std::string section = "Fluid/Pressure constraint";
-        const auto        coords =
-          dealii::Utilities::split_string_list(params.pressure_point, ',');
-        check_input(coords.size() == dim,
-                    section,
-                    "Point",
-                    "expected " + std::to_string(dim) +
-                      " coordinates separated by ',', not '" +
-                      params.pressure_point + "'.");
-        dealii::Point<dim> target;
-        for (unsigned int d = 0; d < dim; ++d)
-          target[d] = dealii::Utilities::string_to_double(coords[d]);
-        std::map<dealii::types::global_dof_index, dealii::Point<dim>> points;
-        dealii::DoFTools::map_dofs_to_support_points(
-          *geometry.reference, dofs, points, fe.component_mask(pressure));
-        // Candidates: owned pressure nodes that are not hanging. The choice
-        // must not depend on the partition, so ties in the distance are
-        // broken by the coordinates (not by DoF numbers).
-        struct Candidate
+      else
         {
-          double                          distance;
-          std::array<double, dim>         x;
-          dealii::types::global_dof_index dof;
-        };
-        const auto less = [](const Candidate &a, const Candidate &b) {
-          const double tol = 1e-10 * (1.0 + std::abs(a.distance));
-          if (std::abs(a.distance - b.distance) > tol)
-            return a.distance < b.distance;
+          const auto &data = wall->boundary_data();
+          check_input(data.displacement.count(ids[k]) == 0 &&
+                        data.slide.count(ids[k]) == 0,
+                      "Wall/Boundary conditions/" +
+                        context.boundary_names.name_of(ids[k]),
+                      "Type",
+                      "this boundary has faces of fluid cells, which "
+                      "follow the fluid's condition; a wall condition "
+                      "applies only to boundaries of wall cells alone "
+                      "(leave it 'free').");
+        }
+  }
+
+
+
+  template <int dim>
+  dealii::types::global_dof_index
+  FluidSolver<dim>::find_pressure_pin() const
+  {
+    // The pressure node closest to Fluid/Pressure constraint/Point.
+    const dealii::Point<dim> target =
+      parse_point<dim>(params.pressure_point,
+                       "Fluid/Pressure constraint",
+                       "Point");
+    const dealii::FEValuesExtractors::Scalar                      pressure(dim);
+    std::map<dealii::types::global_dof_index, dealii::Point<dim>> points;
+    dealii::DoFTools::map_dofs_to_support_points(*geometry.reference,
+                                                 dofs,
+                                                 points,
+                                                 fe.component_mask(pressure));
+    // Candidates: owned pressure nodes that are not hanging. The choice
+    // must not depend on the partition, so ties in the distance are
+    // broken by the coordinates (not by DoF numbers).
+    struct Candidate
+    {
+      double                          distance;
+      std::array<double, dim>         x;
+      dealii::types::global_dof_index dof;
+    };
+    const auto less = [](const Candidate &a, const Candidate &b) {
+      const double tol = 1e-10 * (1.0 + std::abs(a.distance));
+      if (std::abs(a.distance - b.distance) > tol)
+        return a.distance < b.distance;
+      for (unsigned int d = 0; d < dim; ++d)
+        if (std::abs(a.x[d] - b.x[d]) > tol)
+          return a.x[d] < b.x[d];
+      return false;
+    };
+    Candidate best{std::numeric_limits<double>::max(), {}, 0};
+    for (const auto &p : points)
+      if (owned.is_element(p.first) && !hanging.is_constrained(p.first))
+        {
+          Candidate c{p.second.distance(target), {}, p.first};
           for (unsigned int d = 0; d < dim; ++d)
-            if (std::abs(a.x[d] - b.x[d]) > tol)
-              return a.x[d] < b.x[d];
-          return false;
-        };
-        Candidate best{std::numeric_limits<double>::max(), {}, 0};
-        for (const auto &p : points)
-          if (owned.is_element(p.first) && !hanging.is_constrained(p.first))
-            {
-              Candidate c{p.second.distance(target), {}, p.first};
-              for (unsigned int d = 0; d < dim; ++d)
-                c.x[d] = p.second[d];
-              if (less(c, best))
-                best = c;
-            }
-        const auto all = dealii::Utilities::MPI::all_gather(comm, best);
-        best           = all[0];
-        for (const auto &c : all)
+            c.x[d] = p.second[d];
           if (less(c, best))
             best = c;
-        pinned_dof = best.dof;
-      }
+        }
+    const auto all =
+      dealii::Utilities::MPI::all_gather(context.mpi_communicator, best);
+    best = all[0];
+    for (const auto &c : all)
+      if (less(c, best))
+        best = c;
+    return best.dof;
+  }
 
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::make_zero_constraints()
+  {
+    // Hanging nodes, homogeneous strong velocities, slip, the wall's zero
+    // lines and the pressure pin: the constraints of every Newton update.
+    const dealii::FEValuesExtractors::Vector velocities(0);
     zero_constraints.clear();
     zero_constraints.reinit(relevant);
     zero_constraints.merge(hanging);
@@ -246,88 +221,79 @@ namespace valvefsi
         !zero_constraints.is_constrained(pinned_dof))
       zero_constraints.add_line(pinned_dof);
     zero_constraints.close();
+  }
 
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::setup_system()
+  {
+    const MPI_Comm comm = context.mpi_communicator;
     solver.invalidate(); // before the matrix it was built from changes
-    dealii::DynamicSparsityPattern dsp(relevant);
-    dealii::DoFTools::make_sparsity_pattern(dofs, dsp, zero_constraints, false);
-    dealii::SparsityTools::distribute_sparsity_pattern(dsp,
-                                                       owned,
-                                                       comm,
-                                                       relevant);
-    jacobian.reinit(owned, owned, dsp, comm);
-
-    for (auto *v : {&iterate,
-                    &old_solution,
-                    &old_rate,
-                    &old_pressure,
-                    &new_rate,
-                    &residual,
-                    &update,
-                    &work,
-                    &previous,
-                    &new_state})
-      v->reinit(owned, comm);
-    for (auto *v : {&state_ghosted, &rate_ghosted, &output_state, &output_rate})
-      v->reinit(owned, relevant, comm);
+    reinit_distributed_matrix(
+      jacobian, dofs, zero_constraints, false, owned, relevant, comm);
+    reinit_owned_vectors({&iterate,
+                          &old_solution,
+                          &old_rate,
+                          &old_pressure,
+                          &new_rate,
+                          &residual,
+                          &update,
+                          &work,
+                          &previous,
+                          &new_state,
+                          &wall_d_old,
+                          &wall_d_new},
+                         owned,
+                         comm);
+    reinit_ghosted_vectors({&state_ghosted,
+                            &rate_ghosted,
+                            &output_state,
+                            &output_rate,
+                            &wall_d_step,
+                            &wall_d_current},
+                           owned,
+                           relevant,
+                           comm);
 
     std::vector<std::vector<bool>> modes;
     dealii::DoFTools::extract_constant_modes(
       dofs, dealii::ComponentMask(dim + 1, true), modes);
     solver.set_constant_modes(modes, params.degree > 1);
+  }
 
-    fluid_assembler = std::make_unique<FluidAssembler<dim>>(
-      params, *geometry.step, dofs, const_bcs, context.constants);
-    fluid_assembler->set_wall(wall, geometry.reference);
-    for (auto *v : {&wall_d_old, &wall_d_new})
-      v->reinit(owned, comm);
-    for (auto *v : {&wall_d_step, &wall_d_current})
-      v->reinit(owned, relevant, comm);
-    constraints_time = -1e300;
 
-    if (geometry.kinematics != nullptr)
-      {
-        const auto &mesh_dofs = geometry.kinematics->displacement_dof_handler();
-        const auto &mesh_fe   = mesh_dofs.get_fe();
-        check_input(mesh_fe.degree == params.degree,
-                    "Mesh motion",
-                    "Degree",
-                    "the mesh displacement has degree " +
-                      std::to_string(mesh_fe.degree) +
-                      " but the fluid velocity degree " +
-                      std::to_string(params.degree) +
-                      "; the mesh velocity must live in the velocity space "
-                      "(set Degree = 0).");
-        mesh_dof_map.clear();
-        std::vector<bool> done(owned.n_elements(), false);
-        std::vector<dealii::types::global_dof_index> fluid_local(
-          fe.n_dofs_per_cell()),
-          mesh_local(mesh_fe.n_dofs_per_cell());
-        auto mesh_cell = mesh_dofs.begin_active();
-        for (auto cell = dofs.begin_active(); cell != dofs.end();
-             ++cell, ++mesh_cell)
-          if (cell->is_locally_owned())
-            {
-              cell->get_dof_indices(fluid_local);
-              mesh_cell->get_dof_indices(mesh_local);
-              for (unsigned int i = 0; i < fluid_local.size(); ++i)
-                {
-                  const auto ci = fe.system_to_component_index(i);
-                  if (ci.first >= dim || !owned.is_element(fluid_local[i]))
-                    continue;
-                  const auto l = owned.index_within_set(fluid_local[i]);
-                  if (done[l])
-                    continue;
-                  done[l] = true;
-                  mesh_dof_map.emplace_back(
-                    fluid_local[i],
-                    mesh_local[mesh_fe.component_to_system_index(ci.first,
-                                                                 ci.second)]);
-                }
-            }
-        mesh_velocity_step.reinit(owned, relevant, comm);
-        mesh_velocity_new.reinit(owned, relevant, comm);
-        mesh_version = 0;
-      }
+
+  template <int dim>
+  void
+  FluidSolver<dim>::setup_mesh_velocity()
+  {
+    const auto &mesh_dofs = geometry.kinematics->displacement_dof_handler();
+    check_input(mesh_dofs.get_fe().degree == params.degree,
+                "Mesh motion",
+                "Degree",
+                "the mesh displacement has degree " +
+                  std::to_string(mesh_dofs.get_fe().degree) +
+                  " but the fluid velocity degree " +
+                  std::to_string(params.degree) +
+                  "; the mesh velocity must live in the velocity space "
+                  "(set Degree = 0).");
+    // The owned velocity DoFs and the mesh DoFs of the same component at
+    // the same node (the pressure has no mesh counterpart).
+    std::vector<unsigned int> components(dim + 1,
+                                         dealii::numbers::invalid_unsigned_int);
+    for (unsigned int d = 0; d < dim; ++d)
+      components[d] = d;
+    mesh_dof_map =
+      DoFMap<dim>(dofs, mesh_dofs, components, owned, [](const auto &cell) {
+        return cell->is_locally_owned();
+      }).pairs();
+    reinit_ghosted_vectors({&mesh_velocity_step, &mesh_velocity_new},
+                           owned,
+                           relevant,
+                           context.mpi_communicator);
+    mesh_version = 0;
   }
 
 
@@ -792,7 +758,7 @@ namespace valvefsi
 
         residual *= -1.0;
         LinearSolver::Result lin;
-        const double eta = solver.forcing_term(it, r, r_previous, tol);
+        const double         eta = solver.forcing_term(it, r, r_previous, tol);
         {
           dealii::TimerOutput::Scope scope(context.timer,
                                            "fluid: linear solve");

@@ -3,11 +3,10 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/fe_values_extractors.h>
-#include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/sparsity_tools.h>
 
+#include <valvefsi/linear_algebra/trilinos_setup.h>
 #include <valvefsi/mesh_motion/elastic_mesh_solver.h>
 
 #include <cmath>
@@ -56,17 +55,16 @@ namespace valvefsi
     const dealii::AffineConstraints<double> &hanging,
     const dealii::AffineConstraints<double> &homogeneous)
   {
-    dealii::Timer                  timer;
-    dealii::DynamicSparsityPattern dsp(relevant);
-    dealii::DoFTools::make_sparsity_pattern(dof_handler, dsp, hanging, true);
-    dealii::SparsityTools::distribute_sparsity_pattern(dsp,
-                                                       owned,
-                                                       comm,
-                                                       relevant);
+    dealii::Timer timer;
+    // One pattern for both matrices: the full one (hanging-node
+    // constraints only) and the one with the boundary constraints too, so
+    // the entries of constrained DoFs are kept.
+    const dealii::DynamicSparsityPattern dsp =
+      make_distributed_sparsity_pattern(
+        dof_handler, hanging, true, owned, relevant, comm);
     full_matrix.reinit(owned, owned, dsp, comm);
     matrix.reinit(owned, owned, dsp, comm);
-    rhs.reinit(owned, comm);
-    increment.reinit(owned, comm);
+    reinit_owned_vectors({&rhs, &increment}, owned, comm);
 
     hanging_constraints     = &hanging;
     homogeneous_constraints = &homogeneous;

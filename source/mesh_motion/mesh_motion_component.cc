@@ -6,18 +6,37 @@
 #include <deal.II/fe/fe_values_extractors.h>
 #include <deal.II/numerics/vector_tools.h>
 
-#include <valvefsi/geometry/mesh_generator_registry.h>
 #include <valvefsi/core/input_error.h>
+#include <valvefsi/coupling/dof_map.h>
+#include <valvefsi/geometry/mesh_generator_registry.h>
 #include <valvefsi/mesh_motion/mesh_motion_component.h>
 
 #include <algorithm>
-
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 namespace valvefsi
 {
+  const BoundaryDisplacementParameters::Choices &
+  MeshMotionParameters::boundary_choices()
+  {
+    using Type = BoundaryDisplacementParameters::Type;
+    static const BoundaryDisplacementParameters::Choices choices = {
+      {Type::fixed, Type::displacement, Type::slide, Type::free},
+      Type::fixed,
+      "Mesh-motion condition of this boundary for Method = elastic: "
+      "'fixed' (d = 0), 'displacement' (d = Displacement), 'slide' (zero "
+      "normal displacement, free in the tangential directions, e.g. "
+      "inlet and outlet planes), 'free' (zero traction).",
+      "Boundary displacement for Type = displacement: "
+      "expression of the undeformed x, y(, z) and t.",
+      ""};
+    return choices;
+  }
+
+
+
   void
   MeshMotionParameters::declare_parameters(dealii::ParameterHandler &prm,
                                            const InputFile          &input,
@@ -145,28 +164,12 @@ namespace valvefsi
                       Double(0),
                       "Relative tolerance of the CG solver of the elastic "
                       "problem.");
-    prm.enter_subsection("Boundary conditions");
-    for (const auto &name :
-         names_to_declare(input.lookup("Geometry/Boundary names", ""),
-                          input.lookup("Geometry/Generator", "")))
-      {
-        prm.enter_subsection(name);
-        prm.declare_entry(
-          "Type",
-          "fixed",
-          Selection("fixed|displacement|slide|free"),
-          "Mesh-motion condition of this boundary for Method = elastic: "
-          "'fixed' (d = 0), 'displacement' (d = Displacement), 'slide' (zero "
-          "normal displacement, free in the tangential directions, e.g. "
-          "inlet and outlet planes), 'free' (zero traction).");
-        prm.declare_entry("Displacement",
-                          zero_expression(dim),
-                          Anything(),
-                          "Boundary displacement for Type = displacement: "
-                          "expression of the undeformed x, y(, z) and t.");
-        prm.leave_subsection();
-      }
-    prm.leave_subsection();
+    BoundaryDisplacementParameters::declare_boundary_subsections(
+      prm,
+      names_to_declare(input.lookup("Geometry/Boundary names", ""),
+                       input.lookup("Geometry/Generator", "")),
+      boundary_choices(),
+      dim);
     prm.leave_subsection();
   }
 
@@ -192,15 +195,8 @@ namespace valvefsi
     elastic.tolerance      = prm.get_double("Solver tolerance");
     minimum_jacobian_ratio = prm.get_double("Minimum Jacobian ratio");
     velocity_level         = prm.get("Mesh velocity level");
-    prm.enter_subsection("Boundary conditions");
-    for (const auto &name : names.names())
-      {
-        prm.enter_subsection(name);
-        boundaries[name].type         = prm.get("Type");
-        boundaries[name].displacement = prm.get("Displacement");
-        prm.leave_subsection();
-      }
-    prm.leave_subsection();
+    boundaries = BoundaryDisplacementParameters::parse_boundary_subsections(
+      prm, names, boundary_choices());
     prm.leave_subsection();
   }
 
@@ -312,35 +308,10 @@ namespace valvefsi
       prescribed = std::make_unique<Expression<dim>>(
         params.displacement, dim, context.constants, section, "Displacement");
     else
-      for (const auto &b : params.boundaries)
-        {
-          const std::string bsection =
-            section + "/Boundary conditions/" + b.first;
-          const auto ids =
-            context.boundary_names.ids(b.first, bsection, "Type");
-          for (const auto id : ids)
-            {
-              if (b.second.type == "fixed")
-                boundary_data[id] =
-                  std::make_unique<Expression<dim>>(zero_expression(dim),
-                                                    dim,
-                                                    context.constants,
-                                                    bsection,
-                                                    "Displacement");
-              else if (b.second.type == "displacement")
-                {
-                  boundary_data[id] =
-                    std::make_unique<Expression<dim>>(b.second.displacement,
-                                                      dim,
-                                                      context.constants,
-                                                      bsection,
-                                                      "Displacement");
-                  moving_ids.insert(id);
-                }
-              else if (b.second.type == "slide")
-                slide_ids.insert(id);
-            }
-        }
+      boundary_data.resolve(params.boundaries,
+                            section,
+                            context.boundary_names,
+                            context.constants);
   }
 
 
@@ -439,7 +410,8 @@ namespace valvefsi
           {
             if (cell->at_boundary(f))
               {
-                if (moving_ids.count(cell->face(f)->boundary_id()) > 0)
+                if (boundary_data.moving.count(cell->face(f)->boundary_id()) >
+                    0)
                   add(cell->face(f));
               }
             else if (wall != nullptr &&
@@ -466,56 +438,29 @@ namespace valvefsi
     if (wall != nullptr)
       {
         // Mesh and fluid DoFs of the wall's cells (owned and ghost), matched
-        // through the cell-local numbering of the same FE_Q(k)^dim.
+        // through the cell-local numbering of the same FE_Q(k)^dim. A
+        // coarser fluid neighbour: the DoFs of its face constrain the wall
+        // cell's hanging ones, so they follow the wall as well.
         const auto &fluid_dofs = wall_kinematics->wall_dof_handler();
-        const auto &fluid_fe   = fluid_dofs.get_fe();
-        check_input(fluid_fe.degree == params.degree,
+        check_input(fluid_dofs.get_fe().degree == params.degree,
                     "Mesh motion",
                     "Degree",
                     "the mesh follows the wall: its degree must be the "
                     "fluid's (Degree = 0).");
-        std::vector<dealii::types::global_dof_index> mesh_local(
-          fe->n_dofs_per_cell()),
-          fluid_local(fluid_fe.n_dofs_per_cell());
-        std::set<dealii::types::global_dof_index> seen;
-        wall_dofs.clear();
-        // local DoF i of the cells in mesh_local / fluid_local, once
-        const auto pair = [&](const unsigned int i) {
-          if (seen.insert(mesh_local[i]).second)
-            {
-              const auto ci = fe->system_to_component_index(i);
-              wall_dofs.emplace_back(
-                mesh_local[i],
-                fluid_local[fluid_fe.component_to_system_index(ci.first,
-                                                               ci.second)]);
-            }
-        };
-        auto fluid_cell = fluid_dofs.begin_active();
-        for (auto cell = dofs.begin_active(); cell != dofs.end();
-             ++cell, ++fluid_cell)
-          if (!cell->is_artificial() && wall->is_wall_cell(cell->material_id()))
-            {
-              cell->get_dof_indices(mesh_local);
-              fluid_cell->get_dof_indices(fluid_local);
-              for (unsigned int i = 0; i < mesh_local.size(); ++i)
-                pair(i);
-              // A coarser fluid neighbour: the DoFs of its face constrain the
-              // wall cell's hanging ones, so they follow the wall as well.
-              for (const auto f : cell->face_indices())
-                if (!cell->at_boundary(f) && cell->neighbor_is_coarser(f) &&
-                    !cell->neighbor(f)->is_artificial())
-                  {
-                    const auto         neighbor = cell->neighbor(f);
-                    const unsigned int nf =
-                      cell->neighbor_of_coarser_neighbor(f).first;
-                    const auto fluid_neighbor = fluid_cell->neighbor(f);
-                    neighbor->get_dof_indices(mesh_local);
-                    fluid_neighbor->get_dof_indices(fluid_local);
-                    for (unsigned int i = 0; i < mesh_local.size(); ++i)
-                      if (fe->has_support_on_face(i, nf))
-                        pair(i);
-                  }
-            }
+        std::vector<unsigned int> components(dim);
+        for (unsigned int d = 0; d < dim; ++d)
+          components[d] = d;
+        wall_dofs = DoFMap<dim>(
+                      dofs,
+                      fluid_dofs,
+                      components,
+                      relevant,
+                      [this](const auto &cell) {
+                        return !cell->is_artificial() &&
+                               wall->is_wall_cell(cell->material_id());
+                      },
+                      true)
+                      .pairs();
       }
 
     homogeneous.clear();
@@ -525,16 +470,16 @@ namespace valvefsi
       add_wall_constraints(homogeneous, false);
     if (!prescribed)
       {
-        for (const auto &b : boundary_data)
+        for (const auto &b : boundary_data.displacement)
           dealii::VectorTools::interpolate_boundary_values(
             *reference,
             dofs,
             b.first,
             dealii::Functions::ZeroFunction<dim>(dim),
             homogeneous);
-        if (!slide_ids.empty())
+        if (!boundary_data.slide.empty())
           dealii::VectorTools::compute_no_normal_flux_constraints(
-            dofs, 0, slide_ids, homogeneous, *reference);
+            dofs, 0, boundary_data.slide, homogeneous, *reference);
       }
     homogeneous.close();
   }
@@ -562,15 +507,15 @@ namespace valvefsi
     constraints.merge(hanging);
     if (wall != nullptr)
       add_wall_constraints(constraints, true);
-    for (const auto &b : boundary_data)
+    for (const auto &b : boundary_data.displacement)
       {
         b.second->function().set_time(t);
         dealii::VectorTools::interpolate_boundary_values(
           *reference, dofs, b.first, b.second->function(), constraints);
       }
-    if (!slide_ids.empty())
+    if (!boundary_data.slide.empty())
       dealii::VectorTools::compute_no_normal_flux_constraints(
-        dofs, 0, slide_ids, constraints, *reference);
+        dofs, 0, boundary_data.slide, constraints, *reference);
     constraints.close();
     if (params.elastic.current_stiffening && !base_assembled)
       {

@@ -1,11 +1,10 @@
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
-#include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <valvefsi/linear_algebra/trilinos_setup.h>
 #include <valvefsi/wall/solid_solver.h>
 
 #include <cmath>
@@ -94,26 +93,24 @@ namespace valvefsi
     make_constraints(context.time.start_time);
 
     solver.invalidate();
-    dealii::DynamicSparsityPattern dsp(relevant);
-    dealii::DoFTools::make_sparsity_pattern(dofs, dsp, zero_constraints, false);
-    dealii::SparsityTools::distribute_sparsity_pattern(dsp,
-                                                       owned,
-                                                       comm,
-                                                       relevant);
-    matrix.reinit(owned, owned, dsp, comm);
-    for (auto *v : {&x,
-                    &d_old,
-                    &v_old,
-                    &a_old,
-                    &v_new,
-                    &a_new,
-                    &residual,
-                    &update,
-                    &previous,
-                    &work})
-      v->reinit(owned, comm);
-    for (auto *v : {&d_step, &v_step, &a_step, &d_current, &v_current})
-      v->reinit(owned, relevant, comm);
+    reinit_distributed_matrix(
+      matrix, dofs, zero_constraints, false, owned, relevant, comm);
+    reinit_owned_vectors({&x,
+                          &d_old,
+                          &v_old,
+                          &a_old,
+                          &v_new,
+                          &a_new,
+                          &residual,
+                          &update,
+                          &previous,
+                          &work},
+                         owned,
+                         comm);
+    reinit_ghosted_vectors({&d_step, &v_step, &a_step, &d_current, &v_current},
+                           owned,
+                           relevant,
+                           comm);
     std::vector<std::vector<bool>> modes;
     dealii::DoFTools::extract_constant_modes(dofs,
                                              dealii::ComponentMask(dim, true),

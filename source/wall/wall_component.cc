@@ -2,6 +2,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <valvefsi/core/input_error.h>
+#include <valvefsi/core/point_list.h>
 #include <valvefsi/coupling/mesh_kinematics.h>
 #include <valvefsi/wall/wall_component.h>
 
@@ -44,82 +45,18 @@ namespace valvefsi
     material = SolidMaterialRegistry<dim>::instance().create(params.material,
                                                              params.constants);
     const std::string section = "Wall";
-    for (const auto &b : params.boundaries)
-      {
-        const std::string bsection =
-          section + "/Boundary conditions/" + b.first;
-        for (const auto id :
-             context.boundary_names.ids(b.first, bsection, "Type"))
-          {
-            if (b.second.type == "fixed")
-              wall_boundaries.displacement[id] =
-                std::make_unique<Expression<dim>>(zero_expression(dim),
-                                                  dim,
-                                                  context.constants,
-                                                  bsection,
-                                                  "Displacement");
-            else if (b.second.type == "displacement")
-              wall_boundaries.displacement[id] =
-                std::make_unique<Expression<dim>>(b.second.displacement,
-                                                  dim,
-                                                  context.constants,
-                                                  bsection,
-                                                  "Displacement");
-            else if (b.second.type == "slide")
-              wall_boundaries.slide.insert(id);
-            else if (b.second.type == "traction")
-              wall_boundaries.traction[id] =
-                std::make_unique<Expression<dim>>(b.second.traction,
-                                                  dim,
-                                                  context.constants,
-                                                  bsection,
-                                                  "Traction");
-          }
-      }
+    wall_boundaries.resolve(params.boundaries,
+                            section,
+                            context.boundary_names,
+                            context.constants);
 
     if (!params.fixed_region.empty())
       wall_boundaries.fixed_region = std::make_unique<Expression<dim>>(
         params.fixed_region, 1, context.constants, section, "Fixed region");
 
-    // Displacement points "A: x, y; B: ..."
-    for (const auto &item :
-         dealii::Utilities::split_string_list(params.displacement_points, ';'))
-      {
-        if (item.empty())
-          continue;
-        const auto colon = item.find(':');
-        check_input(colon != std::string::npos && colon > 0,
-                    section,
-                    "Displacement points",
-                    "expected 'name: x, y" +
-                      std::string(dim == 3 ? ", z" : "") + "' but found '" +
-                      item + "'.");
-        NamedPoint np;
-        np.name = dealii::Utilities::trim(item.substr(0, colon));
-        const auto coordinates =
-          dealii::Utilities::split_string_list(item.substr(colon + 1), ',');
-        check_input(coordinates.size() == dim,
-                    section,
-                    "Displacement points",
-                    "the point '" + np.name + "' needs " + std::to_string(dim) +
-                      " coordinates.");
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            try
-              {
-                np.point[d] =
-                  dealii::Utilities::string_to_double(coordinates[d]);
-              }
-            catch (...)
-              {
-                check_input(false,
-                            section,
-                            "Displacement points",
-                            "'" + coordinates[d] + "' is not a number.");
-              }
-          }
-        points.push_back(np);
-      }
+    points = parse_point_list<dim>(params.displacement_points,
+                                   section,
+                                   "Displacement points");
 
     if (!params.exact_displacement.empty())
       exact = std::make_unique<Expression<dim>>(params.exact_displacement,
@@ -189,12 +126,14 @@ namespace valvefsi
                 section,
                 "Exact displacement",
                 "the error columns are available for the wall alone.");
+    using Type = BoundaryDisplacementParameters::Type;
     for (const auto &b : params.boundaries)
-      check_input(b.second.type != "displacement" &&
-                    b.second.type != "traction",
+      check_input(b.second.type != Type::displacement &&
+                    b.second.type != Type::traction,
                   section + "/Boundary conditions/" + b.first,
                   "Type",
-                  "'" + b.second.type +
+                  "'" +
+                    BoundaryDisplacementParameters::type_name(b.second.type) +
                     "' is available for the wall alone; with a fluid use "
                     "free, fixed or slide.");
     const std::string ids_text =
@@ -411,7 +350,7 @@ namespace valvefsi
           {
             std::vector<dealii::Point<dim>> where;
             for (const auto &p : points)
-              where.push_back(p.point);
+              where.push_back(p.points[0]);
             point_cache.reinit(where,
                                context.triangulation,
                                solver ? solver->mapping() :
@@ -513,7 +452,7 @@ namespace valvefsi
         entry.declare = &WallComponent<dim>::declare_parameters;
         // generators with a solid part (artery, turek-hron) mesh it
         entry.needs_solid_region = true;
-        entry.create = [](const SceneContext<dim> &context) {
+        entry.create             = [](const SceneContext<dim> &context) {
           return std::unique_ptr<Component<dim>>(
             new WallComponent<dim>(context));
         };

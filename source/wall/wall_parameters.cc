@@ -1,10 +1,35 @@
-#include <valvefsi/geometry/mesh_generator_registry.h>
 #include <valvefsi/core/expression.h>
 #include <valvefsi/core/input_error.h>
+#include <valvefsi/geometry/mesh_generator_registry.h>
 #include <valvefsi/wall/wall_parameters.h>
 
 namespace valvefsi
 {
+  const BoundaryDisplacementParameters::Choices &
+  WallParameters::boundary_choices()
+  {
+    using Type = BoundaryDisplacementParameters::Type;
+    static const BoundaryDisplacementParameters::Choices choices = {
+      {Type::free,
+       Type::fixed,
+       Type::slide,
+       Type::displacement,
+       Type::traction},
+      Type::free,
+      "Condition on the wall's faces of this boundary: 'free' (zero "
+      "traction), 'fixed' (d = 0), 'slide' (zero normal displacement, "
+      "free in the plane: inlet and outlet rings of an artery), "
+      "'displacement' (d = Displacement), 'traction' (the dead load "
+      "Traction per unit reference area). Faces of fluid cells follow the "
+      "fluid's conditions.",
+      "d(X, t) for Type = displacement.",
+      "First Piola-Kirchhoff traction per unit reference "
+      "area (dead load) for Type = traction."};
+    return choices;
+  }
+
+
+
   void
   WallParameters::declare_parameters(dealii::ParameterHandler &prm,
                                      const InputFile          &input,
@@ -125,34 +150,12 @@ namespace valvefsi
     NewtonParameters::declare_parameters(prm);
     LinearSolverParameters::declare_parameters(prm, "direct");
 
-    prm.enter_subsection("Boundary conditions");
-    for (const auto &name :
-         names_to_declare(input.lookup("Geometry/Boundary names", ""),
-                          input.lookup("Geometry/Generator", "")))
-      {
-        prm.enter_subsection(name);
-        prm.declare_entry(
-          "Type",
-          "free",
-          Selection("free|fixed|slide|displacement|traction"),
-          "Condition on the wall's faces of this boundary: 'free' (zero "
-          "traction), 'fixed' (d = 0), 'slide' (zero normal displacement, "
-          "free in the plane: inlet and outlet rings of an artery), "
-          "'displacement' (d = Displacement), 'traction' (the dead load "
-          "Traction per unit reference area). Faces of fluid cells follow the "
-          "fluid's conditions.");
-        prm.declare_entry("Displacement",
-                          zero_expression(dim),
-                          Anything(),
-                          "d(X, t) for Type = displacement.");
-        prm.declare_entry("Traction",
-                          zero_expression(dim),
-                          Anything(),
-                          "First Piola-Kirchhoff traction per unit reference "
-                          "area (dead load) for Type = traction.");
-        prm.leave_subsection();
-      }
-    prm.leave_subsection();
+    BoundaryDisplacementParameters::declare_boundary_subsections(
+      prm,
+      names_to_declare(input.lookup("Geometry/Boundary names", ""),
+                       input.lookup("Geometry/Generator", "")),
+      boundary_choices(),
+      dim);
     prm.leave_subsection();
   }
 
@@ -201,16 +204,8 @@ namespace valvefsi
     fixed_region         = prm.get("Fixed region");
     newton.parse_parameters(prm);
     linear.parse_parameters(prm, steady);
-    prm.enter_subsection("Boundary conditions");
-    for (const auto &name : names.names())
-      {
-        prm.enter_subsection(name);
-        boundaries[name].type         = prm.get("Type");
-        boundaries[name].displacement = prm.get("Displacement");
-        boundaries[name].traction     = prm.get("Traction");
-        prm.leave_subsection();
-      }
-    prm.leave_subsection();
+    boundaries = BoundaryDisplacementParameters::parse_boundary_subsections(
+      prm, names, boundary_choices());
     prm.leave_subsection();
   }
 } // namespace valvefsi

@@ -5,6 +5,7 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
 
+#include <valvefsi/core/boundary_displacement.h>
 #include <valvefsi/core/expression.h>
 
 #include <functional>
@@ -16,18 +17,13 @@
 namespace valvefsi
 {
   /**
-   * Boundary data of the wall resolved to boundary ids.
+   * Boundary data of the wall resolved to boundary ids: the per-boundary
+   * conditions (Wall/Boundary conditions, see BoundaryDisplacementData)
+   * and the Fixed region.
    */
   template <int dim>
-  struct WallBoundaryData
+  struct WallBoundaryData : public BoundaryDisplacementData<dim>
   {
-    /// d = data (fixed: zero)
-    std::map<dealii::types::boundary_id, std::unique_ptr<Expression<dim>>>
-                                         displacement;
-    std::set<dealii::types::boundary_id> slide;
-    /// dead-load tractions
-    std::map<dealii::types::boundary_id, std::unique_ptr<Expression<dim>>>
-      traction;
     /// nodes of wall cells where this is positive are held fixed
     std::unique_ptr<Expression<dim>> fixed_region;
   };

@@ -5,10 +5,11 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 
+#include <valvefsi/core/boundary_names.h>
 #include <valvefsi/core/component.h>
 #include <valvefsi/core/expression.h>
+#include <valvefsi/core/point_list.h>
 #include <valvefsi/fluid/fluid_solver.h>
-#include <valvefsi/core/boundary_names.h>
 
 #include <memory>
 #include <set>
@@ -90,15 +91,6 @@ namespace valvefsi
         dofs;
     };
 
-    struct NamedPoints
-    {
-      std::string                     name;
-      std::vector<dealii::Point<dim>> points;
-    };
-
-    dealii::Point<dim>
-    parse_point(const std::string &text, const std::string &entry) const;
-
     const FluidFunctionalParameters &params;
     const FluidParameters           &fluid_params;
     const BoundaryNames             &names;
@@ -106,9 +98,9 @@ namespace valvefsi
 
     std::vector<ForceGroup>                            forces;
     dealii::Tensor<1, dim>                             drag_dir, lift_dir;
-    std::vector<NamedPoints>                           pressure_points;
-    std::vector<NamedPoints>                           pressure_differences;
-    std::vector<NamedPoints>                           velocity_points;
+    std::vector<NamedPoints<dim>>                      pressure_points;
+    std::vector<NamedPoints<dim>>                      pressure_differences;
+    std::vector<NamedPoints<dim>>                      velocity_points;
     std::vector<std::string>                           flow_boundaries;
     std::vector<std::string>                           mean_pressure_boundaries;
     std::vector<dealii::Point<dim>>                    all_points;

@@ -13,12 +13,12 @@
 
 #include <valvefsi/core/component.h>
 #include <valvefsi/core/generalized_alpha.h>
+#include <valvefsi/coupling/conforming_wall.h>
+#include <valvefsi/coupling/mesh_kinematics.h>
 #include <valvefsi/fluid/boundary_condition.h>
 #include <valvefsi/fluid/fluid_assembler.h>
-#include <valvefsi/linear_algebra/linear_solver.h>
 #include <valvefsi/fluid/fluid_parameters.h>
-#include <valvefsi/coupling/mesh_kinematics.h>
-#include <valvefsi/coupling/conforming_wall.h>
+#include <valvefsi/linear_algebra/linear_solver.h>
 
 #include <map>
 #include <memory>
@@ -185,6 +185,28 @@ namespace valvefsi
     linear_solver() const;
 
   private:
+    /// The steps of setup(): DoFs (Cuthill-McKee order) and hanging nodes;
+    /// the conforming wall's unknowns and boundaries; the pressure pin;
+    /// the constraints of the Newton updates; matrix and vectors; the map
+    /// of the mesh velocities.
+    void
+    distribute_dofs();
+
+    void
+    classify_wall_dofs();
+
+    dealii::types::global_dof_index
+    find_pressure_pin() const;
+
+    void
+    make_zero_constraints();
+
+    void
+    setup_system();
+
+    void
+    setup_mesh_velocity();
+
     void
     make_constraints(const double time);
 
@@ -254,7 +276,7 @@ namespace valvefsi
     // Ifpack smoothers keep pointers into it): declared first, destroyed
     // last.
     dealii::TrilinosWrappers::SparseMatrix jacobian;
-    LinearSolver                      solver;
+    LinearSolver                           solver;
 
     // owned vectors
     dealii::TrilinosWrappers::MPI::Vector iterate;      ///< u_{n+1}, P
@@ -288,7 +310,7 @@ namespace valvefsi
     // flow-rate coupled conditions
     std::map<const FluidBoundaryCondition<dim> *,
              typename FluidAssembler<dim>::FlowRate>
-                                                flow;
+                                           flow;
     std::vector<LinearSolver::LowRankTerm> low_rank;
 
     // conforming wall

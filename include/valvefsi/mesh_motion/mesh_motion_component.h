@@ -7,11 +7,12 @@
 #include <deal.II/fe/mapping_q_cache.h>
 #include <deal.II/lac/affine_constraints.h>
 
+#include <valvefsi/core/boundary_displacement.h>
 #include <valvefsi/core/component.h>
-#include <valvefsi/mesh_motion/elastic_mesh_solver.h>
-#include <valvefsi/coupling/mesh_kinematics.h>
-#include <valvefsi/postprocess/field_output.h>
 #include <valvefsi/coupling/conforming_wall.h>
+#include <valvefsi/coupling/mesh_kinematics.h>
+#include <valvefsi/mesh_motion/elastic_mesh_solver.h>
+#include <valvefsi/postprocess/field_output.h>
 
 #include <map>
 #include <memory>
@@ -30,12 +31,13 @@ namespace valvefsi
     std::string           velocity_level         = "alpha_m";
     ElasticMeshParameters elastic;
 
-    struct Boundary
-    {
-      std::string type = "fixed"; ///< fixed | displacement | slide | free
-      std::string displacement;
-    };
-    std::map<std::string, Boundary> boundaries;
+    /// Boundary conditions/<name>, by name
+    std::map<std::string, BoundaryDisplacementParameters> boundaries;
+
+    /// The types (fixed | displacement | slide | free) and the
+    /// documentation of the mesh motion's boundary conditions.
+    static const BoundaryDisplacementParameters::Choices &
+    boundary_choices();
 
     static void
     declare_parameters(dealii::ParameterHandler &prm,
@@ -201,11 +203,9 @@ namespace valvefsi
     bool                                        base_assembled = true;
 
     std::unique_ptr<Expression<dim>> prescribed;
-    std::map<dealii::types::boundary_id, std::unique_ptr<Expression<dim>>>
-                                         boundary_data;
-    std::set<dealii::types::boundary_id> slide_ids;
-    /// boundaries of Type = displacement
-    std::set<dealii::types::boundary_id>    moving_ids;
+    /// Boundary conditions (Method = elastic): displacement data of Type =
+    /// fixed and displacement, the moving ones (displacement), slide
+    BoundaryDisplacementData<dim>           boundary_data;
     BoundaryDistance<dim>                   moving_boundary;
     std::unique_ptr<ElasticMeshSolver<dim>> elastic;
 

@@ -4,8 +4,9 @@
 #include <deal.II/base/mpi_remote_point_evaluation.h>
 
 #include <valvefsi/core/component.h>
-#include <valvefsi/postprocess/field_output.h>
+#include <valvefsi/core/point_list.h>
 #include <valvefsi/coupling/conforming_wall.h>
+#include <valvefsi/postprocess/field_output.h>
 #include <valvefsi/wall/solid_material.h>
 #include <valvefsi/wall/solid_solver.h>
 #include <valvefsi/wall/wall_parameters.h>
@@ -95,11 +96,10 @@ namespace valvefsi
     set_time(const double time) const override;
 
   private:
-    struct NamedPoint
-    {
-      std::string        name;
-      dealii::Point<dim> point;
-    };
+    /// The checks and objects of the mode chosen in connect(): the wall
+    /// alone (its own SolidSolver) or conforming with the fluid.
+    void
+    configure_mode();
 
     const SceneContext<dim>            &context;
     WallParameters                      params;
@@ -108,17 +108,12 @@ namespace valvefsi
     std::unique_ptr<SolidSolver<dim>>   solver;
     // conforming FSI
     bool                                               with_fluid = false;
-
-    /// The checks and objects of the mode chosen in connect(): the wall
-    /// alone (its own SolidSolver) or conforming with the fluid.
-    void
-    configure_mode();
     std::set<dealii::types::material_id>               wall_ids;
     std::unique_ptr<Expression<dim>>                   body_force;
     std::unique_ptr<SolidCellAssembler<dim>>           fsi_assembler;
     const WallKinematics<dim>                         *kinematics = nullptr;
     std::unique_ptr<FieldOutput<dim>>                  output;
-    std::vector<NamedPoint>                            points;
+    std::vector<NamedPoints<dim>>                      points; ///< one each
     std::unique_ptr<Expression<dim>>                   exact;
     dealii::Utilities::MPI::RemotePointEvaluation<dim> point_cache;
     bool                                               points_ready = false;

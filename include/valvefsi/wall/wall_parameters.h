@@ -3,10 +3,11 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <valvefsi/core/boundary_displacement.h>
+#include <valvefsi/core/boundary_names.h>
 #include <valvefsi/core/input_file.h>
 #include <valvefsi/core/newton_parameters.h>
 #include <valvefsi/linear_algebra/linear_solver.h>
-#include <valvefsi/core/boundary_names.h>
 #include <valvefsi/wall/solid_material.h>
 
 #include <map>
@@ -37,14 +38,13 @@ namespace valvefsi
     NewtonParameters newton;
     LinearSolverParameters linear;
 
-    struct Boundary
-    {
-      /// free | fixed | slide | displacement | traction
-      std::string type = "free";
-      std::string displacement;
-      std::string traction;
-    };
-    std::map<std::string, Boundary> boundaries;
+    /// Boundary conditions/<name>, by name
+    std::map<std::string, BoundaryDisplacementParameters> boundaries;
+
+    /// The types (free | fixed | slide | displacement | traction) and the
+    /// documentation of the wall's boundary conditions.
+    static const BoundaryDisplacementParameters::Choices &
+    boundary_choices();
 
     static void
     declare_parameters(dealii::ParameterHandler &prm,

@@ -1,0 +1,101 @@
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/lac/sparsity_tools.h>
+
+#include <valvefsi/linear_algebra/trilinos_setup.h>
+
+namespace valvefsi
+{
+  template <int dim>
+  dealii::DynamicSparsityPattern
+  make_distributed_sparsity_pattern(
+    const dealii::DoFHandler<dim>           &dof_handler,
+    const dealii::AffineConstraints<double> &constraints,
+    const bool                               keep_constrained_dofs,
+    const dealii::IndexSet                  &owned,
+    const dealii::IndexSet                  &relevant,
+    const MPI_Comm                           comm)
+  {
+    Assert(owned.n_elements() == dof_handler.locally_owned_dofs().n_elements(),
+           dealii::ExcMessage("The owned index set must be the locally owned "
+                              "DoFs of the DoF handler."));
+    // Rows of the locally relevant DoFs: the locally owned cells couple
+    // owned DoFs with ghost DoFs, whose rows the owners need.
+    dealii::DynamicSparsityPattern dsp(relevant);
+    dealii::DoFTools::make_sparsity_pattern(dof_handler,
+                                            dsp,
+                                            constraints,
+                                            keep_constrained_dofs);
+    dealii::SparsityTools::distribute_sparsity_pattern(dsp,
+                                                       owned,
+                                                       comm,
+                                                       relevant);
+    return dsp;
+  }
+
+
+
+  template <int dim>
+  void
+  reinit_distributed_matrix(
+    dealii::TrilinosWrappers::SparseMatrix  &matrix,
+    const dealii::DoFHandler<dim>           &dof_handler,
+    const dealii::AffineConstraints<double> &constraints,
+    const bool                               keep_constrained_dofs,
+    const dealii::IndexSet                  &owned,
+    const dealii::IndexSet                  &relevant,
+    const MPI_Comm                           comm)
+  {
+    const dealii::DynamicSparsityPattern dsp =
+      make_distributed_sparsity_pattern(
+        dof_handler, constraints, keep_constrained_dofs, owned, relevant, comm);
+    matrix.reinit(owned, owned, dsp, comm);
+  }
+
+
+
+  void
+  reinit_owned_vectors(
+    std::initializer_list<dealii::TrilinosWrappers::MPI::Vector *> vectors,
+    const dealii::IndexSet                                        &owned,
+    const MPI_Comm                                                 comm)
+  {
+    for (auto *v : vectors)
+      v->reinit(owned, comm);
+  }
+
+
+
+  void
+  reinit_ghosted_vectors(
+    std::initializer_list<dealii::TrilinosWrappers::MPI::Vector *> vectors,
+    const dealii::IndexSet                                        &owned,
+    const dealii::IndexSet                                        &relevant,
+    const MPI_Comm                                                 comm)
+  {
+    for (auto *v : vectors)
+      v->reinit(owned, relevant, comm);
+  }
+
+
+
+#define VALVEFSI_INSTANTIATE(dim)                                            \
+  template dealii::DynamicSparsityPattern make_distributed_sparsity_pattern< \
+    dim>(const dealii::DoFHandler<dim> &,                                    \
+         const dealii::AffineConstraints<double> &,                          \
+         const bool,                                                         \
+         const dealii::IndexSet &,                                           \
+         const dealii::IndexSet &,                                           \
+         const MPI_Comm);                                                    \
+  template void reinit_distributed_matrix<dim>(                              \
+    dealii::TrilinosWrappers::SparseMatrix &,                                \
+    const dealii::DoFHandler<dim> &,                                         \
+    const dealii::AffineConstraints<double> &,                               \
+    const bool,                                                              \
+    const dealii::IndexSet &,                                                \
+    const dealii::IndexSet &,                                                \
+    const MPI_Comm);
+
+  VALVEFSI_INSTANTIATE(2)
+  VALVEFSI_INSTANTIATE(3)
+#undef VALVEFSI_INSTANTIATE
+} // namespace valvefsi
