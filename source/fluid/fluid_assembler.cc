@@ -3,6 +3,7 @@
 
 #include <valvefsi/fluid/fluid_assembler.h>
 #include <valvefsi/fluid/stabilization.h>
+#include <valvefsi/fluid/vms_kernel.h>
 
 namespace valvefsi
 {
@@ -44,6 +45,25 @@ namespace valvefsi
   {
     this->wall        = wall;
     reference_mapping = reference;
+  }
+
+
+
+  template <int dim>
+  void
+  FluidAssembler<dim>::add_cell_terms(const FluidCellTerms<dim> *term)
+  {
+    Assert(term != nullptr, dealii::ExcInternalError());
+    cell_terms.push_back(term);
+  }
+
+
+
+  template <int dim>
+  void
+  FluidAssembler<dim>::clear_cell_terms()
+  {
+    cell_terms.clear();
   }
 
 
@@ -94,6 +114,270 @@ namespace valvefsi
 
 
 
+  template <int dim>
+  struct FluidAssembler<dim>::ScratchData
+  {
+    ScratchData(const FluidAssembler<dim> &assembler,
+                const Fields              &fields,
+                const Options             &options);
+
+    const dealii::Mapping<dim> &mapping;
+    dealii::FEValues<dim>       fe_values;
+    dealii::FEFaceValues<dim>   fe_face_values;
+    /// the wall cells' values on the reference configuration
+    std::unique_ptr<dealii::FEValues<dim>> wall_values;
+    LocalSystem<dim>                       local;
+    VmsKernel<dim>                         kernel;
+    double                                 cf; ///< d u_{n+alpha_f}/d u_{n+1}
+    bool                                   has_force;
+    bool                                   has_scaling;
+
+    /// the ghosted vectors' local arrays (one layout for all)
+    const double *state_data = nullptr;
+    const double *rate_data  = nullptr;
+    const double *mesh_data  = nullptr;
+    const double *wall_data  = nullptr;
+
+    std::vector<dealii::types::global_dof_index> dofs;
+    // U[a][c]: coefficient of scalar shape function a in component c
+    // (state, rate D, mesh velocity M, wall displacement W)
+    std::vector<std::array<double, dim + 1>> U, D, M, W;
+
+    // Shape functions at one point, with structure-of-arrays copies
+    // (N * JxW and dN_k * JxW) and contiguous block storage K[c][d][b][a],
+    // Rv[c][a] so that the innermost loops over the test functions a are
+    // unit-stride and vectorize.
+    std::vector<double>                  N;
+    std::vector<Tensor<1, dim>>          dN;
+    std::vector<Tensor<2, dim>>          HN;
+    std::vector<double>                  Nw;
+    std::array<std::vector<double>, dim> dNw;
+    VmsShapes<dim>                       shapes;
+    VmsPointValues<dim>                  point;
+    VmsPointFluxes<dim>                  fluxes;
+    std::vector<double>                  K;
+    std::vector<double>                  Rv;
+    dealii::Vector<double>               force_values;
+    std::vector<double>                  Nf;
+    std::vector<Tensor<1, dim>>          dNf;
+  };
+
+
+
+  namespace
+  {
+    VmsCoefficients
+    vms_coefficients(const FluidParameters &params,
+                     const double           cf,
+                     const double           cm,
+                     const double           dt)
+    {
+      VmsCoefficients c;
+      c.rho         = params.density;
+      c.mu          = params.viscosity;
+      c.nu          = c.mu / c.rho;
+      c.cf          = cf;
+      c.cm          = cm;
+      c.Ct_over_dt2 = dt > 0 ? params.stabilization.C_t / (dt * dt) : 0.0;
+      c.C_I         = params.stabilization.C_I;
+      c.C_c         = params.stabilization.C_c;
+      c.cross       = params.stabilization.cross_terms;
+      c.reynolds    = params.stabilization.reynolds_stress;
+      c.tau_bar_on  = params.stabilization.tau_bar_term;
+      return c;
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  FluidAssembler<dim>::ScratchData::ScratchData(
+    const FluidAssembler<dim> &assembler,
+    const Fields              &fields,
+    const Options             &options)
+    : mapping(options.mapping != nullptr ? *options.mapping : assembler.mapping)
+    , fe_values(mapping,
+                assembler.fe_scalar,
+                assembler.cell_quadrature,
+                dealii::update_values | dealii::update_gradients |
+                  dealii::update_hessians | dealii::update_JxW_values |
+                  dealii::update_quadrature_points |
+                  dealii::update_inverse_jacobians)
+    , fe_face_values(mapping,
+                     assembler.fe_scalar,
+                     assembler.face_quadrature,
+                     dealii::update_values | dealii::update_gradients |
+                       dealii::update_JxW_values |
+                       dealii::update_quadrature_points |
+                       dealii::update_normal_vectors |
+                       dealii::update_inverse_jacobians)
+    , local(assembler.fe_scalar.n_dofs_per_cell())
+    , kernel(
+        vms_coefficients(assembler.params, options.cf, options.cm, options.dt))
+    , cf(options.cf)
+    , has_force(!assembler.body_force->is_zero())
+    , has_scaling(assembler.scaling->text() != "1")
+    , force_values(dim)
+  {
+    const auto            &fe  = assembler.dof_handler.get_fe();
+    const unsigned int     n_s = assembler.fe_scalar.n_dofs_per_cell();
+    constexpr unsigned int n_c = dim + 1;
+    for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+      {
+        const auto ci                    = fe.system_to_component_index(i);
+        local.index[ci.first][ci.second] = i;
+      }
+    if (assembler.wall != nullptr)
+      {
+        wall_values = std::make_unique<dealii::FEValues<dim>>(
+          *assembler.reference_mapping,
+          assembler.fe_scalar,
+          assembler.cell_quadrature,
+          dealii::update_values | dealii::update_gradients |
+            dealii::update_JxW_values | dealii::update_quadrature_points);
+        W.resize(n_s);
+      }
+    dofs.resize(fe.n_dofs_per_cell());
+    U.resize(n_s);
+    D.resize(n_s);
+    M.resize(n_s);
+    N.resize(n_s);
+    dN.resize(n_s);
+    HN.resize(n_s);
+    Nw.resize(n_s);
+    for (auto &v : dNw)
+      v.resize(n_s);
+    K.resize(n_c * n_c * n_s * n_s);
+    Rv.resize(n_c * n_s);
+    Nf.resize(n_s);
+    dNf.resize(n_s);
+    shapes.n_s = n_s;
+    shapes.N   = N.data();
+    shapes.dN  = dN.data();
+    shapes.HN  = HN.data();
+    shapes.Nw  = Nw.data();
+    for (unsigned int k = 0; k < dim; ++k)
+      shapes.dNw[k] = dNw[k].data();
+
+    const auto data = [](const dealii::TrilinosWrappers::MPI::Vector *v) {
+      return v != nullptr ? v->trilinos_vector()[0] : nullptr;
+    };
+    state_data = data(fields.state);
+    rate_data  = data(fields.rate);
+    mesh_data  = data(fields.mesh_velocity);
+    wall_data  = data(fields.wall_displacement);
+  }
+
+
+
+  template <int dim>
+  void
+  FluidAssembler<dim>::assemble(
+    const Fields                            &fields,
+    const Options                           &options,
+    const dealii::AffineConstraints<double> &constraints,
+    dealii::TrilinosWrappers::SparseMatrix  *matrix,
+    dealii::TrilinosWrappers::MPI::Vector   &residual) const
+  {
+    Assert(fields.state != nullptr, dealii::ExcInternalError());
+    Assert(wall == nullptr || fields.wall_displacement != nullptr,
+           dealii::ExcInternalError());
+    Assert(fields.rate == nullptr ||
+             fields.rate->trilinos_vector().Map().SameAs(
+               fields.state->trilinos_vector().Map()),
+           dealii::ExcInternalError());
+    Assert(fields.mesh_velocity == nullptr ||
+             fields.mesh_velocity->trilinos_vector().Map().SameAs(
+               fields.state->trilinos_vector().Map()),
+           dealii::ExcInternalError());
+    const bool with_matrix = options.matrix && matrix != nullptr;
+    if (with_matrix)
+      *matrix = 0;
+    residual = 0;
+
+    ScratchData scratch(*this, fields, options);
+    if (scratch.has_force)
+      body_force->function().set_time(options.time);
+    if (scratch.has_scaling)
+      scaling->function().set_time(options.time);
+    update_local_indices(*fields.state);
+
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned())
+          continue;
+        if (options.cell_filter != nullptr &&
+            !(*options.cell_filter)[cell->active_cell_index()])
+          continue;
+        const bool wall_cell =
+          wall != nullptr && wall->is_wall_cell(cell->material_id());
+
+        gather_cell(cell, wall_cell, scratch);
+        if (with_matrix)
+          std::fill(scratch.K.begin(), scratch.K.end(), 0.0);
+        std::fill(scratch.Rv.begin(), scratch.Rv.end(), 0.0);
+        if (wall_cell)
+          assemble_wall_cell(cell, options, with_matrix, scratch);
+        else
+          {
+            scratch.fe_values.reinit(
+              static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
+                cell));
+            assemble_vms_cell(with_matrix, scratch);
+            add_extra_cell_terms(cell, options, with_matrix, scratch);
+          }
+        blocks_to_local(with_matrix, scratch);
+        if (cell->at_boundary() && !wall_cell)
+          assemble_faces(cell, options, with_matrix, scratch);
+
+        auto &local = scratch.local;
+        if (with_matrix)
+          constraints.distribute_local_to_global(
+            local.matrix, local.residual, scratch.dofs, *matrix, residual);
+        else
+          constraints.distribute_local_to_global(local.residual,
+                                                 scratch.dofs,
+                                                 residual);
+      }
+
+    if (with_matrix)
+      matrix->compress(dealii::VectorOperation::add);
+    residual.compress(dealii::VectorOperation::add);
+  }
+
+
+
+  template <int dim>
+  void
+  FluidAssembler<dim>::gather_cell(const CellIterator &cell,
+                                   const bool          wall_cell,
+                                   ScratchData        &s) const
+  {
+    const auto &fe = dof_handler.get_fe();
+    cell->get_dof_indices(s.dofs);
+    // Read the local values through the ghosted vectors' local indices
+    // (all ghosted vectors of this DoF handler share one layout).
+    const int *lid =
+      &local_indices[cell->active_cell_index() * fe.n_dofs_per_cell()];
+    for (unsigned int i = 0; i < s.dofs.size(); ++i)
+      {
+        const auto ci            = fe.system_to_component_index(i);
+        s.U[ci.second][ci.first] = s.state_data[lid[i]];
+        s.D[ci.second][ci.first] =
+          s.rate_data != nullptr ? s.rate_data[lid[i]] : 0.0;
+        s.M[ci.second][ci.first] =
+          s.mesh_data != nullptr ? s.mesh_data[lid[i]] : 0.0;
+      }
+    if (wall_cell)
+      for (unsigned int i = 0; i < s.dofs.size(); ++i)
+        {
+          const auto ci            = fe.system_to_component_index(i);
+          s.W[ci.second][ci.first] = s.wall_data[lid[i]];
+        }
+  }
+
+
+
   namespace
   {
     /// G = (dxi/dx)^T (dxi/dx) for the parent element [-1,1]^dim, from
@@ -119,506 +403,243 @@ namespace valvefsi
 
   template <int dim>
   void
-  FluidAssembler<dim>::assemble(
-    const Fields                            &fields,
-    const Options                           &options,
-    const dealii::AffineConstraints<double> &constraints,
-    dealii::TrilinosWrappers::SparseMatrix  *matrix,
-    dealii::TrilinosWrappers::MPI::Vector   &residual) const
+  FluidAssembler<dim>::gather_point(const unsigned int q, ScratchData &s) const
   {
-    Assert(fields.state != nullptr, dealii::ExcInternalError());
-    const bool with_matrix = options.matrix && matrix != nullptr;
-    if (with_matrix)
-      *matrix = 0;
-    residual = 0;
-
-    const auto                 &fe  = dof_handler.get_fe();
-    const unsigned int          n_s = fe_scalar.n_dofs_per_cell();
-    const unsigned int          n_q = cell_quadrature.size();
-    const dealii::Mapping<dim> &mapping =
-      options.mapping != nullptr ? *options.mapping : this->mapping;
-
-    dealii::FEValues<dim>     fe_values(mapping,
-                                    fe_scalar,
-                                    cell_quadrature,
-                                    dealii::update_values |
-                                      dealii::update_gradients |
-                                      dealii::update_hessians |
-                                      dealii::update_JxW_values |
-                                      dealii::update_quadrature_points |
-                                      dealii::update_inverse_jacobians);
-    dealii::FEFaceValues<dim> fe_face_values(
-      mapping,
-      fe_scalar,
-      face_quadrature,
-      dealii::update_values | dealii::update_gradients |
-        dealii::update_JxW_values | dealii::update_quadrature_points |
-        dealii::update_normal_vectors | dealii::update_inverse_jacobians);
-
-    std::unique_ptr<dealii::FEValues<dim>> wall_values;
-    if (wall != nullptr)
-      wall_values = std::make_unique<dealii::FEValues<dim>>(
-        *reference_mapping,
-        fe_scalar,
-        cell_quadrature,
-        dealii::update_values | dealii::update_gradients |
-          dealii::update_JxW_values | dealii::update_quadrature_points);
-    std::vector<std::array<double, dim + 1>> W;
-
-    LocalSystem<dim> local(n_s);
-    for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+    const auto        &fv  = s.fe_values;
+    const unsigned int n_s = s.N.size();
+    for (unsigned int a = 0; a < n_s; ++a)
       {
-        const auto ci                    = fe.system_to_component_index(i);
-        local.index[ci.first][ci.second] = i;
+        s.N[a]  = fv.shape_value(a, q);
+        s.dN[a] = fv.shape_grad(a, q);
+        s.HN[a] = fv.shape_hessian(a, q);
+      }
+    const double JxW = fv.JxW(q);
+    for (unsigned int a = 0; a < n_s; ++a)
+      {
+        s.Nw[a] = s.N[a] * JxW;
+        for (unsigned int k = 0; k < dim; ++k)
+          s.dNw[k][a] = s.dN[a][k] * JxW;
       }
 
-    const double rho = params.density;
-    const double mu  = params.viscosity;
-    const double nu  = mu / rho;
-    const double cf  = options.cf;
-    const double cm  = options.cm;
-    const double Ct_over_dt2 =
-      options.dt > 0 ? params.stabilization.C_t / (options.dt * options.dt) :
-                       0.0;
-    const double C_I         = params.stabilization.C_I;
-    const bool   cross       = params.stabilization.cross_terms;
-    const bool   reynolds    = params.stabilization.reynolds_stress;
-    const bool   tau_bar_on  = params.stabilization.tau_bar_term;
-    const bool   has_force   = !body_force->is_zero();
-    const bool   has_scaling = scaling->text() != "1";
-    if (has_force)
-      body_force->function().set_time(options.time);
-    if (has_scaling)
-      scaling->function().set_time(options.time);
-
-    std::vector<dealii::types::global_dof_index> dofs(fe.n_dofs_per_cell());
-    std::vector<double> state_values(fe.n_dofs_per_cell());
-    std::vector<double> rate_values(fe.n_dofs_per_cell());
-    std::vector<double> mesh_values(fe.n_dofs_per_cell());
-    // U[c][a]: coefficient of scalar shape function a in component c
-    std::vector<std::array<double, dim + 1>> U(n_s), D(n_s), M(n_s);
-
-    std::vector<double>         N(n_s);
-    std::vector<Tensor<1, dim>> dN(n_s);
-    std::vector<Tensor<2, dim>> HN(n_s);
-    // Structure-of-arrays copies (N * JxW and dN_k * JxW) and contiguous
-    // block storage K[c][d][b][a], R[c][a] so that the innermost loops over
-    // the test functions a are unit-stride and vectorize.
-    constexpr unsigned int               n_c = dim + 1;
-    std::vector<double>                  Nw(n_s);
-    std::array<std::vector<double>, dim> dNw;
-    for (auto &v : dNw)
-      v.resize(n_s);
-    std::vector<double>         K(n_c * n_c * n_s * n_s);
-    std::vector<double>         Rv(n_c * n_s);
-    dealii::Vector<double>      force_values(dim);
-    std::vector<double>         Nf(n_s);
-    std::vector<Tensor<1, dim>> dNf(n_s);
-
-    update_local_indices(*fields.state);
-    const double *state_data = (*fields.state).trilinos_vector()[0];
-    const double *rate_data =
-      fields.rate != nullptr ? (*fields.rate).trilinos_vector()[0] : nullptr;
-    const double *mesh_data = fields.mesh_velocity != nullptr ?
-                                (*fields.mesh_velocity).trilinos_vector()[0] :
-                                nullptr;
-    const double *wall_data =
-      fields.wall_displacement != nullptr ?
-        (*fields.wall_displacement).trilinos_vector()[0] :
-        nullptr;
-    Assert(wall == nullptr || wall_data != nullptr, dealii::ExcInternalError());
-    if (wall != nullptr)
-      W.resize(n_s);
-    Assert(fields.rate == nullptr ||
-             fields.rate->trilinos_vector().Map().SameAs(
-               fields.state->trilinos_vector().Map()),
-           dealii::ExcInternalError());
-    Assert(fields.mesh_velocity == nullptr ||
-             fields.mesh_velocity->trilinos_vector().Map().SameAs(
-               fields.state->trilinos_vector().Map()),
-           dealii::ExcInternalError());
-
-    for (const auto &cell : dof_handler.active_cell_iterators())
+    // The fields at the point.
+    auto &v = s.point;
+    v       = VmsPointValues<dim>();
+    for (unsigned int a = 0; a < n_s; ++a)
       {
-        if (!cell->is_locally_owned())
-          continue;
-        if (options.cell_filter != nullptr &&
-            !(*options.cell_filter)[cell->active_cell_index()])
-          continue;
-
-        cell->get_dof_indices(dofs);
-        // Read the local values through the ghosted vectors' local indices
-        // (all ghosted vectors of this DoF handler share one layout).
-        const int *lid =
-          &local_indices[cell->active_cell_index() * fe.n_dofs_per_cell()];
-        for (unsigned int i = 0; i < dofs.size(); ++i)
-          state_values[i] = state_data[lid[i]];
-        if (rate_data != nullptr)
-          for (unsigned int i = 0; i < dofs.size(); ++i)
-            rate_values[i] = rate_data[lid[i]];
-        if (mesh_data != nullptr)
-          for (unsigned int i = 0; i < dofs.size(); ++i)
-            mesh_values[i] = mesh_data[lid[i]];
-        for (unsigned int i = 0; i < dofs.size(); ++i)
+        const auto  &U   = s.U[a];
+        const auto  &HNa = s.HN[a];
+        const double lap = dealii::trace(HNa);
+        for (unsigned int i = 0; i < dim; ++i)
           {
-            const auto ci          = fe.system_to_component_index(i);
-            U[ci.second][ci.first] = state_values[i];
-            D[ci.second][ci.first] =
-              fields.rate != nullptr ? rate_values[i] : 0.0;
-            M[ci.second][ci.first] =
-              fields.mesh_velocity != nullptr ? mesh_values[i] : 0.0;
+            v.u[i] += U[i] * s.N[a];
+            v.udot[i] += s.D[a][i] * s.N[a];
+            v.uhat[i] += s.M[a][i] * s.N[a];
+            for (unsigned int k = 0; k < dim; ++k)
+              {
+                v.grad_u[i][k] += U[i] * s.dN[a][k];
+                // div(grad u + grad u^T) = lap u + grad div u
+                v.visc[i] += U[k] * HNa[i][k];
+              }
+            v.visc[i] += U[i] * lap;
           }
-
-        if (with_matrix)
-          local.matrix = 0;
-        local.residual = 0;
-        std::fill(Rv.begin(), Rv.end(), 0.0);
-        if (with_matrix)
-          std::fill(K.begin(), K.end(), 0.0);
-        const bool wall_cell =
-          wall != nullptr && wall->is_wall_cell(cell->material_id());
-        if (wall_cell)
-          {
-            // The wall: d at t_{n+alpha_f}, v = u_{n+alpha_f}, a = the rate
-            // at t_{n+alpha_m}, on the undeformed configuration.
-            for (unsigned int i = 0; i < dofs.size(); ++i)
-              {
-                const auto ci          = fe.system_to_component_index(i);
-                W[ci.second][ci.first] = wall_data[lid[i]];
-              }
-            wall_values->reinit(
-              static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
-                cell));
-            typename ConformingRegionKernel<dim>::CellFields wf;
-            wf.displacement = &W;
-            wf.velocity     = &U;
-            wf.acceleration = fields.rate != nullptr ? &D : nullptr;
-            wall->region_kernel().add_cell(
-              *wall_values, wf, options.wall_factors, n_c, with_matrix, Rv, K);
-          }
-        else
-          fe_values.reinit(
-            static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
-              cell));
-
-        for (unsigned int q = 0; q < (wall_cell ? 0 : n_q); ++q)
-          {
-            for (unsigned int a = 0; a < n_s; ++a)
-              {
-                N[a]  = fe_values.shape_value(a, q);
-                dN[a] = fe_values.shape_grad(a, q);
-                HN[a] = fe_values.shape_hessian(a, q);
-              }
-            const double JxW = fe_values.JxW(q);
-            for (unsigned int a = 0; a < n_s; ++a)
-              {
-                Nw[a] = N[a] * JxW;
-                for (unsigned int k = 0; k < dim; ++k)
-                  dNw[k][a] = dN[a][k] * JxW;
-              }
-
-            // Solution at the quadrature point.
-            Tensor<1, dim> u, udot, uhat, grad_p, visc;
-            Tensor<2, dim> grad_u;
-            double         p = 0;
-            for (unsigned int a = 0; a < n_s; ++a)
-              {
-                const double lap = dealii::trace(HN[a]);
-                for (unsigned int i = 0; i < dim; ++i)
-                  {
-                    u[i] += U[a][i] * N[a];
-                    udot[i] += D[a][i] * N[a];
-                    uhat[i] += M[a][i] * N[a];
-                    for (unsigned int k = 0; k < dim; ++k)
-                      {
-                        grad_u[i][k] += U[a][i] * dN[a][k];
-                        // div(grad u + grad u^T) = lap u + grad div u
-                        visc[i] += U[a][k] * HN[a][i][k];
-                      }
-                    visc[i] += U[a][i] * lap;
-                  }
-                p += U[a][dim] * N[a];
-                grad_p += U[a][dim] * dN[a];
-              }
-            Tensor<1, dim> f;
-            if (has_force)
-              {
-                body_force->function().vector_value(
-                  fe_values.quadrature_point(q), force_values);
-                for (unsigned int i = 0; i < dim; ++i)
-                  f[i] = force_values[i];
-              }
-            const double s =
-              has_scaling ?
-                scaling->function().value(fe_values.quadrature_point(q)) :
-                1.0;
-
-            const Tensor<1, dim> adv = u - uhat;
-            const Tensor<2, dim> G =
-              element_metric<dim>(fe_values.inverse_jacobian(q));
-            const double tau_m =
-              compute_tau_m<dim>(adv, G, nu, Ct_over_dt2, C_I, s);
-            const double tau_c =
-              1.0 / (params.stabilization.C_c * tau_m * dealii::trace(G));
-
-            const Tensor<1, dim> r_m =
-              rho * (udot + grad_u * adv - f) + grad_p - mu * visc;
-            const double         div_u = dealii::trace(grad_u);
-            const Tensor<1, dim> vp    = -tau_m / rho * r_m;   // u'
-            const double         pp    = -rho * tau_c * div_u; // p'
-            const double         vGv   = vp * (G * vp);
-            // (taubar vanishes with u'; below 1e-200 it is left out to
-            // avoid overflow in its derivative)
-            const double tau_bar =
-              (tau_bar_on && vGv > 1e-200) ? 1.0 / std::sqrt(vGv) : 0.0;
-            const Tensor<1, dim> grad_u_vp = grad_u * vp;
-
-            // Residual: R_{i,a} = N_a A_i + dN_a . B_i,
-            //           R_{p,a} = N_a div u - dN_a . u'
-            Tensor<1, dim> A = rho * (udot + grad_u * adv - f);
-            if (cross)
-              A += rho * grad_u_vp;
-            Tensor<2, dim> B = mu * (grad_u + dealii::transpose(grad_u));
-            for (unsigned int i = 0; i < dim; ++i)
-              {
-                B[i][i] -= p + pp;
-                for (unsigned int k = 0; k < dim; ++k)
-                  {
-                    B[i][k] -= rho * adv[k] * vp[i];
-                    if (reynolds)
-                      B[i][k] -= rho * vp[k] * vp[i];
-                    if (tau_bar > 0)
-                      B[i][k] += rho * tau_bar * vp[k] * grad_u_vp[i];
-                  }
-              }
-            for (unsigned int i = 0; i < dim; ++i)
-              {
-                double *r = &Rv[i * n_s];
-                for (unsigned int a = 0; a < n_s; ++a)
-                  {
-                    double v = Nw[a] * A[i];
-                    for (unsigned int k = 0; k < dim; ++k)
-                      v += dNw[k][a] * B[i][k];
-                    r[a] += v;
-                  }
-              }
-            {
-              double *r = &Rv[dim * n_s];
-              for (unsigned int a = 0; a < n_s; ++a)
-                {
-                  double v = Nw[a] * div_u;
-                  for (unsigned int k = 0; k < dim; ++k)
-                    v -= dNw[k][a] * vp[k];
-                  r[a] += v;
-                }
-            }
-
-            if (!with_matrix)
-              continue;
-
-            // Jacobian. Exact linearization, including the dependence of
-            // tau_M, tau_C (through the advective velocity) and of taubar
-            // (through u') on the unknowns.
-            const double         tm_rho = tau_m / rho;
-            const Tensor<1, dim> Ga     = G * adv;
-            const Tensor<1, dim> Gvp    = G * vp;
-            // d tau_M = -tau_M^3 / s^2 (G a) . d a
-            const double dtau_factor = -tau_m * tau_m * tau_m / (s * s);
-            const double tau_bar3    = tau_bar * tau_bar * tau_bar;
-
-            // Contributions of one trial function, given the variations of
-            // u' (dvp), p' (dpp), grad u u' (dg), taubar (dtb) and the
-            // direct parts dA0, dB0.
-            const auto add_trial = [&](const unsigned int    j,
-                                       const unsigned int    b,
-                                       const Tensor<1, dim> &dvp,
-                                       const Tensor<1, dim> &dg,
-                                       const double          dtb,
-                                       Tensor<1, dim>        dA,
-                                       Tensor<2, dim>        dB,
-                                       const double          dC) {
-              if (cross)
-                dA += rho * dg;
-              for (unsigned int i = 0; i < dim; ++i)
-                for (unsigned int k = 0; k < dim; ++k)
-                  {
-                    dB[i][k] -= rho * adv[k] * dvp[i];
-                    if (reynolds)
-                      dB[i][k] -= rho * (dvp[k] * vp[i] + vp[k] * dvp[i]);
-                    if (tau_bar > 0)
-                      dB[i][k] +=
-                        rho *
-                        (dtb * vp[k] * grad_u_vp[i] +
-                         tau_bar * (dvp[k] * grad_u_vp[i] + vp[k] * dg[i]));
-                  }
-              for (unsigned int i = 0; i < dim; ++i)
-                {
-                  double *k_ij = &K[((i * n_c + j) * n_s + b) * n_s];
-                  for (unsigned int a = 0; a < n_s; ++a)
-                    {
-                      double v = Nw[a] * dA[i];
-                      for (unsigned int k = 0; k < dim; ++k)
-                        v += dNw[k][a] * dB[i][k];
-                      k_ij[a] += v;
-                    }
-                }
-              double *k_pj = &K[((dim * n_c + j) * n_s + b) * n_s];
-              for (unsigned int a = 0; a < n_s; ++a)
-                {
-                  double v = Nw[a] * dC;
-                  for (unsigned int k = 0; k < dim; ++k)
-                    v -= dNw[k][a] * dvp[k];
-                  k_pj[a] += v;
-                }
-            };
-
-            for (unsigned int b = 0; b < n_s; ++b)
-              {
-                const double Nb     = N[b];
-                const auto  &dNb    = dN[b];
-                const auto  &HNb    = HN[b];
-                const double lap_b  = dealii::trace(HNb);
-                const double a_dNb  = adv * dNb;
-                const double vp_dNb = vp * dNb;
-                const double diag_rm =
-                  rho * cm * Nb + rho * cf * a_dNb - cf * mu * lap_b;
-                for (unsigned int j = 0; j < dim; ++j)
-                  {
-                    Tensor<1, dim> drm;
-                    for (unsigned int i = 0; i < dim; ++i)
-                      drm[i] = cf * (rho * Nb * grad_u[i][j] - mu * HNb[i][j]);
-                    drm[j] += diag_rm;
-                    const double         dtau_m = dtau_factor * cf * Nb * Ga[j];
-                    const Tensor<1, dim> dvp =
-                      (dtau_m / tau_m) * vp - tm_rho * drm;
-                    const double dtau_c = -tau_c * dtau_m / tau_m;
-                    const double dpp =
-                      -rho * (dtau_c * div_u + tau_c * cf * dNb[j]);
-                    Tensor<1, dim> dg = grad_u * dvp;
-                    dg[j] += cf * vp_dNb;
-                    const double dtb = -tau_bar3 * (Gvp * dvp);
-
-                    Tensor<1, dim> dA;
-                    for (unsigned int i = 0; i < dim; ++i)
-                      dA[i] = rho * cf * Nb * grad_u[i][j];
-                    dA[j] += rho * cm * Nb + rho * cf * a_dNb;
-
-                    Tensor<2, dim> dB;
-                    for (unsigned int k = 0; k < dim; ++k)
-                      {
-                        dB[j][k] += cf * mu * dNb[k];
-                        dB[k][j] += cf * mu * dNb[k];
-                        dB[k][k] -= dpp;
-                      }
-                    for (unsigned int i = 0; i < dim; ++i)
-                      dB[i][j] -= rho * cf * Nb * vp[i]; // d a in SUPG
-                    add_trial(j, b, dvp, dg, dtb, dA, dB, cf * dNb[j]);
-                  }
-
-                // pressure trial function
-                const Tensor<1, dim> dvp = -tm_rho * dNb;
-                const Tensor<1, dim> dg  = grad_u * dvp;
-                const double         dtb = -tau_bar3 * (Gvp * dvp);
-                Tensor<2, dim>       dB;
-                for (unsigned int i = 0; i < dim; ++i)
-                  dB[i][i] -= Nb;
-                add_trial(dim, b, dvp, dg, dtb, Tensor<1, dim>(), dB, 0.0);
-              }
-          }
-
-        for (unsigned int ci = 0; ci < n_c; ++ci)
-          for (unsigned int a = 0; a < n_s; ++a)
-            local.res(ci, a) += Rv[ci * n_s + a];
-        if (with_matrix)
-          for (unsigned int ci = 0; ci < n_c; ++ci)
-            for (unsigned int cj = 0; cj < n_c; ++cj)
-              for (unsigned int b = 0; b < n_s; ++b)
-                {
-                  const double *k = &K[((ci * n_c + cj) * n_s + b) * n_s];
-                  for (unsigned int a = 0; a < n_s; ++a)
-                    local(ci, a, cj, b) += k[a];
-                }
-
-        // Boundary terms (of the fluid's conditions, on fluid cells).
-        if (cell->at_boundary() && !wall_cell)
-          for (const unsigned int f : cell->face_indices())
-            {
-              if (!cell->face(f)->at_boundary())
-                continue;
-              const auto id = cell->face(f)->boundary_id();
-              if (options.skip_faces != nullptr &&
-                  options.skip_faces->count(id))
-                continue;
-              const auto it = boundary_conditions.find(id);
-              if (it == boundary_conditions.end())
-                continue;
-              const double backflow = it->second->backflow_coefficient();
-              if (!it->second->has_face_terms() && backflow == 0)
-                continue;
-              fe_face_values.reinit(
-                static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
-                  cell),
-                f);
-              FacePointData<dim> data;
-              data.N         = &Nf;
-              data.dN        = &dNf;
-              data.density   = rho;
-              data.viscosity = mu;
-              data.cf        = cf;
-              data.degree    = params.degree;
-              for (unsigned int q = 0; q < face_quadrature.size(); ++q)
-                {
-                  for (unsigned int a = 0; a < n_s; ++a)
-                    {
-                      Nf[a]  = fe_face_values.shape_value(a, q);
-                      dNf[a] = fe_face_values.shape_grad(a, q);
-                    }
-                  Tensor<1, dim> u, uhat;
-                  Tensor<2, dim> grad_u;
-                  double         p = 0;
-                  for (unsigned int a = 0; a < n_s; ++a)
-                    {
-                      for (unsigned int i = 0; i < dim; ++i)
-                        {
-                          u[i] += U[a][i] * Nf[a];
-                          uhat[i] += M[a][i] * Nf[a];
-                          for (unsigned int k = 0; k < dim; ++k)
-                            grad_u[i][k] += U[a][i] * dNf[a][k];
-                        }
-                      p += U[a][dim] * Nf[a];
-                    }
-                  data.JxW    = fe_face_values.JxW(q);
-                  data.x      = fe_face_values.quadrature_point(q);
-                  data.normal = fe_face_values.normal_vector(q);
-                  data.u      = u;
-                  data.a      = u - uhat;
-                  data.grad_u = grad_u;
-                  data.p      = p;
-                  const Tensor<2, dim> G =
-                    element_metric<dim>(fe_face_values.inverse_jacobian(q));
-                  data.h_n = 2.0 / std::sqrt(data.normal * (G * data.normal));
-                  if (it->second->has_face_terms())
-                    it->second->assemble_face_point(data, local, with_matrix);
-                  if (backflow > 0)
-                    add_backflow_stabilization(data,
-                                               backflow,
-                                               local,
-                                               with_matrix);
-                }
-            }
-
-        if (with_matrix)
-          constraints.distribute_local_to_global(
-            local.matrix, local.residual, dofs, *matrix, residual);
-        else
-          constraints.distribute_local_to_global(local.residual,
-                                                 dofs,
-                                                 residual);
+        v.p += U[dim] * s.N[a];
+        v.grad_p += U[dim] * s.dN[a];
       }
+    if (s.has_force)
+      {
+        body_force->function().vector_value(fv.quadrature_point(q),
+                                            s.force_values);
+        for (unsigned int i = 0; i < dim; ++i)
+          v.f[i] = s.force_values[i];
+      }
+    v.s =
+      s.has_scaling ? scaling->function().value(fv.quadrature_point(q)) : 1.0;
+    v.G = element_metric<dim>(fv.inverse_jacobian(q));
+  }
 
+
+
+  template <int dim>
+  void
+  FluidAssembler<dim>::assemble_vms_cell(const bool   with_matrix,
+                                         ScratchData &s) const
+  {
+    for (unsigned int q = 0; q < cell_quadrature.size(); ++q)
+      {
+        gather_point(q, s);
+        s.kernel.point_fluxes(s.point, s.fluxes);
+        s.kernel.add_residual(s.fluxes, s.shapes, s.Rv.data());
+        if (with_matrix)
+          s.kernel.add_tangent(s.point, s.fluxes, s.shapes, s.K.data());
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  FluidAssembler<dim>::assemble_wall_cell(const CellIterator &cell,
+                                          const Options      &options,
+                                          const bool          with_matrix,
+                                          ScratchData        &s) const
+  {
+    // The wall: d at t_{n+alpha_f}, v = u_{n+alpha_f}, a = the rate at
+    // t_{n+alpha_m}, on the undeformed configuration.
+    s.wall_values->reinit(
+      static_cast<typename dealii::Triangulation<dim>::cell_iterator>(cell));
+    typename ConformingRegionKernel<dim>::CellFields wf;
+    wf.displacement = &s.W;
+    wf.velocity     = &s.U;
+    wf.acceleration = s.rate_data != nullptr ? &s.D : nullptr;
+    wall->region_kernel().add_cell(*s.wall_values,
+                                   wf,
+                                   options.wall_factors,
+                                   VmsKernel<dim>::n_c,
+                                   with_matrix,
+                                   s.Rv,
+                                   s.K);
+  }
+
+
+
+  template <int dim>
+  void
+  FluidAssembler<dim>::add_extra_cell_terms(const CellIterator &cell,
+                                            const Options      &options,
+                                            const bool          with_matrix,
+                                            ScratchData        &s) const
+  {
+    if (cell_terms.empty())
+      return;
+    typename FluidCellTerms<dim>::Cell data;
+    data.cell          = cell;
+    data.scalar_fe     = &fe_scalar;
+    data.mapping       = &s.mapping;
+    data.fe_values     = &s.fe_values;
+    data.dof_indices   = &s.dofs;
+    data.system_index  = &s.local.index;
+    data.state         = &s.U;
+    data.rate          = s.rate_data != nullptr ? &s.D : nullptr;
+    data.mesh_velocity = s.mesh_data != nullptr ? &s.M : nullptr;
+    data.cf            = options.cf;
+    data.cm            = options.cm;
+    data.time          = options.time;
+    data.n_s           = fe_scalar.n_dofs_per_cell();
+    data.n_c           = VmsKernel<dim>::n_c;
+    for (const auto *term : cell_terms)
+      if (term->acts_on(cell))
+        term->add_cell(data, with_matrix, s.Rv, s.K);
+  }
+
+
+
+  template <int dim>
+  void
+  FluidAssembler<dim>::blocks_to_local(const bool   with_matrix,
+                                       ScratchData &s) const
+  {
+    constexpr unsigned int n_c   = VmsKernel<dim>::n_c;
+    const unsigned int     n_s   = s.N.size();
+    auto                  &local = s.local;
     if (with_matrix)
-      matrix->compress(dealii::VectorOperation::add);
-    residual.compress(dealii::VectorOperation::add);
+      local.matrix = 0;
+    local.residual = 0;
+    for (unsigned int ci = 0; ci < n_c; ++ci)
+      for (unsigned int a = 0; a < n_s; ++a)
+        local.res(ci, a) += s.Rv[ci * n_s + a];
+    if (with_matrix)
+      for (unsigned int ci = 0; ci < n_c; ++ci)
+        for (unsigned int cj = 0; cj < n_c; ++cj)
+          for (unsigned int b = 0; b < n_s; ++b)
+            {
+              const double *k = &s.K[((ci * n_c + cj) * n_s + b) * n_s];
+              for (unsigned int a = 0; a < n_s; ++a)
+                local(ci, a, cj, b) += k[a];
+            }
+  }
+
+
+
+  template <int dim>
+  void
+  FluidAssembler<dim>::assemble_faces(const CellIterator &cell,
+                                      const Options      &options,
+                                      const bool          with_matrix,
+                                      ScratchData        &s) const
+  {
+    for (const unsigned int f : cell->face_indices())
+      {
+        if (!cell->face(f)->at_boundary())
+          continue;
+        const auto id = cell->face(f)->boundary_id();
+        if (options.skip_faces != nullptr && options.skip_faces->count(id))
+          continue;
+        const auto it = boundary_conditions.find(id);
+        if (it == boundary_conditions.end())
+          continue;
+        if (!it->second->has_face_terms() &&
+            it->second->backflow_coefficient() == 0)
+          continue;
+        s.fe_face_values.reinit(
+          static_cast<typename dealii::Triangulation<dim>::cell_iterator>(cell),
+          f);
+        assemble_face(*it->second, with_matrix, s);
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  FluidAssembler<dim>::assemble_face(const FluidBoundaryCondition<dim> &bc,
+                                     const bool   with_matrix,
+                                     ScratchData &s) const
+  {
+    const auto        &fv       = s.fe_face_values;
+    const unsigned int n_s      = s.Nf.size();
+    const double       backflow = bc.backflow_coefficient();
+    FacePointData<dim> data;
+    data.N         = &s.Nf;
+    data.dN        = &s.dNf;
+    data.density   = params.density;
+    data.viscosity = params.viscosity;
+    data.cf        = s.cf;
+    data.degree    = params.degree;
+    for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+      {
+        for (unsigned int a = 0; a < n_s; ++a)
+          {
+            s.Nf[a]  = fv.shape_value(a, q);
+            s.dNf[a] = fv.shape_grad(a, q);
+          }
+        Tensor<1, dim> u, uhat;
+        Tensor<2, dim> grad_u;
+        double         p = 0;
+        for (unsigned int a = 0; a < n_s; ++a)
+          {
+            for (unsigned int i = 0; i < dim; ++i)
+              {
+                u[i] += s.U[a][i] * s.Nf[a];
+                uhat[i] += s.M[a][i] * s.Nf[a];
+                for (unsigned int k = 0; k < dim; ++k)
+                  grad_u[i][k] += s.U[a][i] * s.dNf[a][k];
+              }
+            p += s.U[a][dim] * s.Nf[a];
+          }
+        data.JxW               = fv.JxW(q);
+        data.x                 = fv.quadrature_point(q);
+        data.normal            = fv.normal_vector(q);
+        data.u                 = u;
+        data.a                 = u - uhat;
+        data.grad_u            = grad_u;
+        data.p                 = p;
+        const Tensor<2, dim> G = element_metric<dim>(fv.inverse_jacobian(q));
+        data.h_n = 2.0 / std::sqrt(data.normal * (G * data.normal));
+        if (bc.has_face_terms())
+          bc.assemble_face_point(data, s.local, with_matrix);
+        if (backflow > 0)
+          add_backflow_stabilization(data, backflow, s.local, with_matrix);
+      }
   }
 
 

@@ -10,9 +10,10 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <valvefsi/core/expression.h>
+#include <valvefsi/coupling/conforming_wall.h>
+#include <valvefsi/coupling/fluid_cell_terms.h>
 #include <valvefsi/fluid/boundary_condition.h>
 #include <valvefsi/fluid/fluid_parameters.h>
-#include <valvefsi/coupling/conforming_wall.h>
 
 #include <map>
 #include <memory>
@@ -49,6 +50,20 @@ namespace valvefsi
    * Element loops evaluate a scalar FE_Q(k) and assemble the system blocks
    * component by component, which is (dim+1)^2 times cheaper than looping
    * over the shape functions of the vector element.
+   *
+   * One cell is assembled in steps with one job each:
+   *  1. gather_cell(): the cell's coefficients (state, rate, mesh velocity,
+   *     wall displacement) from the ghosted vectors;
+   *  2. on fluid cells, for every quadrature point gather_point() (shape
+   *     values, gradients, hessians and the fields at the point) and the
+   *     point kernel VmsKernel (fluid/vms_kernel.h), which knows nothing of
+   *     FEValues;
+   *  3. on wall cells (conforming FSI) assemble_wall_cell(): the wall's
+   *     ConformingRegionKernel instead;
+   *  4. add_cell_terms(): the extra FluidCellTerms (add_cell_terms()),
+   *     e.g. the immersed shell's point forcing;
+   *  5. assemble_faces(): the face integrals of the boundary conditions;
+   * and distribute_local_to_global with the constraints.
    */
   template <int dim>
   class FluidAssembler
@@ -142,7 +157,73 @@ namespace valvefsi
     set_wall(const ConformingWall<dim>  *wall,
              const dealii::Mapping<dim> *reference);
 
+    /**
+     * Add @p term to the extra cell terms (none by default): on every fluid
+     * cell with term->acts_on(cell), assemble() calls term->add_cell() after
+     * the VMS terms. The term must outlive the assembler or be removed with
+     * clear_cell_terms().
+     */
+    void
+    add_cell_terms(const FluidCellTerms<dim> *term);
+
+    void
+    clear_cell_terms();
+
   private:
+    /// Everything assemble() reuses from cell to cell (defined in the .cc).
+    struct ScratchData;
+
+    using CellIterator = typename dealii::DoFHandler<dim>::active_cell_iterator;
+
+    /// 1. The cell's DoF indices and coefficients U, D, M (and W on wall
+    /// cells) from the ghosted vectors.
+    void
+    gather_cell(const CellIterator &cell,
+                const bool          wall_cell,
+                ScratchData        &scratch) const;
+
+    /// 2a. Shape functions and fields at quadrature point @p q of the
+    /// reinit'ed fe_values.
+    void
+    gather_point(const unsigned int q, ScratchData &scratch) const;
+
+    /// 2b. The VMS residual (and tangent) of a fluid cell, point by point.
+    void
+    assemble_vms_cell(const bool with_matrix, ScratchData &scratch) const;
+
+    /// 3. A wall cell: the wall's region kernel on the reference
+    /// configuration.
+    void
+    assemble_wall_cell(const CellIterator &cell,
+                       const Options      &options,
+                       const bool          with_matrix,
+                       ScratchData        &scratch) const;
+
+    /// 4. The extra cell terms that act on @p cell.
+    void
+    add_extra_cell_terms(const CellIterator &cell,
+                         const Options      &options,
+                         const bool          with_matrix,
+                         ScratchData        &scratch) const;
+
+    /// 5. The face terms of the boundary conditions on @p cell.
+    void
+    assemble_faces(const CellIterator &cell,
+                   const Options      &options,
+                   const bool          with_matrix,
+                   ScratchData        &scratch) const;
+
+    /// The face terms of @p bc (and its backflow stabilization) on the face
+    /// that scratch.fe_face_values was reinit'ed on.
+    void
+    assemble_face(const FluidBoundaryCondition<dim> &bc,
+                  const bool                         with_matrix,
+                  ScratchData                       &scratch) const;
+
+    /// The block storage (Rv, K) into the cell's LocalSystem.
+    void
+    blocks_to_local(const bool with_matrix, ScratchData &scratch) const;
+
     /// Local indices (in the ghosted vectors) of the DoFs of every locally
     /// owned cell, rebuilt when the mesh or the DoFs change.
     void
@@ -161,13 +242,14 @@ namespace valvefsi
     std::map<dealii::types::boundary_id, const FluidBoundaryCondition<dim> *>
       boundary_conditions;
 
-    dealii::FE_Q<dim>                fe_scalar;
-    dealii::QGauss<dim>              cell_quadrature;
-    dealii::QGauss<dim - 1>          face_quadrature;
-    std::unique_ptr<Expression<dim>> body_force;
-    std::unique_ptr<Expression<dim>> scaling;
-    const ConformingWall<dim>       *wall              = nullptr;
-    const dealii::Mapping<dim>      *reference_mapping = nullptr;
+    dealii::FE_Q<dim>                        fe_scalar;
+    dealii::QGauss<dim>                      cell_quadrature;
+    dealii::QGauss<dim - 1>                  face_quadrature;
+    std::unique_ptr<Expression<dim>>         body_force;
+    std::unique_ptr<Expression<dim>>         scaling;
+    const ConformingWall<dim>               *wall              = nullptr;
+    const dealii::Mapping<dim>              *reference_mapping = nullptr;
+    std::vector<const FluidCellTerms<dim> *> cell_terms;
   };
 } // namespace valvefsi
 
