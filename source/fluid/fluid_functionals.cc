@@ -155,7 +155,66 @@ namespace valvefsi
     , names(names)
     , comm(comm)
   {
-    // Force groups
+    parse_force_groups();
+    const auto direction = [&](const std::string &text,
+                               const std::string &entry) {
+      const dealii::Point<dim> p = parse_point(text, entry);
+      check_input(p.norm() > 0, section, entry, "must not be zero.");
+      return dealii::Tensor<1, dim>(p / p.norm());
+    };
+    drag_dir = direction(params.drag_direction, "Drag direction");
+    lift_dir = direction(params.lift_direction, "Lift direction");
+
+    pressure_points =
+      parse_named_points(params.pressure_points, "Pressure points", "p_", 1);
+    pressure_differences = parse_named_points(params.pressure_differences,
+                                              "Pressure differences",
+                                              "dp_",
+                                              2);
+    velocity_points =
+      parse_named_points(params.velocity_points, "Velocity points", "u_", 1);
+    for (const auto &np : pressure_points)
+      all_points.insert(all_points.end(), np.points.begin(), np.points.end());
+    for (const auto &np : pressure_differences)
+      all_points.insert(all_points.end(), np.points.begin(), np.points.end());
+    for (const auto &np : velocity_points)
+      all_points.insert(all_points.end(), np.points.begin(), np.points.end());
+
+    flow_boundaries =
+      parse_boundary_list(params.flow_rate_boundaries, "Flow rate boundaries");
+    mean_pressure_boundaries =
+      parse_boundary_list(params.mean_pressure_boundaries,
+                          "Mean pressure boundaries");
+
+    if (params.exact_enabled)
+      {
+        // (each part on its own first, so that an error names its entry)
+        Expression<dim>(params.exact_velocity,
+                        dim,
+                        constants,
+                        section + "/Exact solution",
+                        "Velocity");
+        Expression<dim>(params.exact_pressure,
+                        1,
+                        constants,
+                        section + "/Exact solution",
+                        "Pressure");
+        exact = std::make_unique<Expression<dim>>(params.exact_velocity + ";" +
+                                                    params.exact_pressure,
+                                                  dim + 1,
+                                                  constants,
+                                                  section + "/Exact solution",
+                                                  "Velocity");
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  FluidFunctionals<dim>::parse_force_groups()
+  {
+    // Groups separated by ';', boundary names in a group by ','.
     for (const auto &group :
          dealii::Utilities::split_string_list(params.force_groups, ';'))
       {
@@ -176,100 +235,64 @@ namespace valvefsi
           }
         forces.push_back(g);
       }
-    const auto direction = [&](const std::string &text,
-                               const std::string &entry) {
-      const dealii::Point<dim> p = parse_point(text, entry);
-      check_input(p.norm() > 0, section, entry, "must not be zero.");
-      return dealii::Tensor<1, dim>(p / p.norm());
-    };
-    drag_dir = direction(params.drag_direction, "Drag direction");
-    lift_dir = direction(params.lift_direction, "Lift direction");
+  }
 
+
+
+  template <int dim>
+  std::vector<typename FluidFunctionals<dim>::NamedPoints>
+  FluidFunctionals<dim>::parse_named_points(const std::string &list,
+                                            const std::string &entry,
+                                            const std::string &prefix,
+                                            const unsigned int n_points) const
+  {
     // Named points "[name:] x, y(, z)" or pairs "[name:] A | B"
-    const auto parse_named = [&](const std::string &list,
-                                 const std::string &entry,
-                                 const std::string &prefix,
-                                 const unsigned int n_points) {
-      std::vector<NamedPoints> out;
-      unsigned int             counter = 0;
-      for (const auto &item : dealii::Utilities::split_string_list(list, ';'))
-        {
-          if (item.empty())
-            continue;
-          NamedPoints np;
-          std::string coords = item;
-          const auto  colon  = item.find(':');
-          if (colon != std::string::npos)
-            {
-              np.name = trim(item.substr(0, colon));
-              coords  = item.substr(colon + 1);
-            }
-          else
-            np.name = prefix + std::to_string(++counter);
-          const auto parts = dealii::Utilities::split_string_list(coords, '|');
-          check_input(parts.size() == n_points,
-                      section,
-                      entry,
-                      n_points == 2 ?
-                        "expected two points separated by '|' in '" + item +
-                          "'." :
-                        "expected one point in '" + item + "'.");
-          for (const auto &p : parts)
-            np.points.push_back(parse_point(p, entry));
-          out.push_back(np);
-        }
-      return out;
-    };
-    pressure_points =
-      parse_named(params.pressure_points, "Pressure points", "p_", 1);
-    pressure_differences = parse_named(params.pressure_differences,
-                                       "Pressure differences",
-                                       "dp_",
-                                       2);
-    velocity_points =
-      parse_named(params.velocity_points, "Velocity points", "u_", 1);
-    for (const auto &np : pressure_points)
-      all_points.insert(all_points.end(), np.points.begin(), np.points.end());
-    for (const auto &np : pressure_differences)
-      all_points.insert(all_points.end(), np.points.begin(), np.points.end());
-    for (const auto &np : velocity_points)
-      all_points.insert(all_points.end(), np.points.begin(), np.points.end());
-
-    for (const auto &b :
-         dealii::Utilities::split_string_list(params.flow_rate_boundaries, ','))
-      if (!b.empty())
-        {
-          names.ids(b, section, "Flow rate boundaries");
-          flow_boundaries.push_back(b);
-        }
-    for (const auto &b :
-         dealii::Utilities::split_string_list(params.mean_pressure_boundaries,
-                                              ','))
-      if (!b.empty())
-        {
-          names.ids(b, section, "Mean pressure boundaries");
-          mean_pressure_boundaries.push_back(b);
-        }
-
-    if (params.exact_enabled)
+    std::vector<NamedPoints> out;
+    unsigned int             counter = 0;
+    for (const auto &item : dealii::Utilities::split_string_list(list, ';'))
       {
-        Expression<dim>(params.exact_velocity,
-                        dim,
-                        constants,
-                        section + "/Exact solution",
-                        "Velocity");
-        Expression<dim>(params.exact_pressure,
-                        1,
-                        constants,
-                        section + "/Exact solution",
-                        "Pressure");
-        exact = std::make_unique<Expression<dim>>(params.exact_velocity + ";" +
-                                                    params.exact_pressure,
-                                                  dim + 1,
-                                                  constants,
-                                                  section + "/Exact solution",
-                                                  "Velocity");
+        if (item.empty())
+          continue;
+        NamedPoints np;
+        std::string coords = item;
+        const auto  colon  = item.find(':');
+        if (colon != std::string::npos)
+          {
+            np.name = trim(item.substr(0, colon));
+            coords  = item.substr(colon + 1);
+          }
+        else
+          np.name = prefix + std::to_string(++counter);
+        const auto parts = dealii::Utilities::split_string_list(coords, '|');
+        check_input(parts.size() == n_points,
+                    section,
+                    entry,
+                    n_points == 2 ?
+                      "expected two points separated by '|' in '" + item +
+                        "'." :
+                      "expected one point in '" + item + "'.");
+        for (const auto &p : parts)
+          np.points.push_back(parse_point(p, entry));
+        out.push_back(np);
       }
+    return out;
+  }
+
+
+
+  template <int dim>
+  std::vector<std::string>
+  FluidFunctionals<dim>::parse_boundary_list(const std::string &list,
+                                             const std::string &entry) const
+  {
+    std::vector<std::string> out;
+    for (const auto &b : dealii::Utilities::split_string_list(list, ','))
+      if (!b.empty())
+        {
+          names.ids(b, section, entry); // (checks the name)
+          out.push_back(b);
+        }
+    return out;
   }
 
 
@@ -430,15 +453,23 @@ namespace valvefsi
   FluidFunctionals<dim>::evaluate(FluidSolver<dim>   &solver,
                                   const TimeStepInfo &step)
   {
-    const double     dt = step.steady ? 0.0 : step.dt;
     FunctionalValues values;
-    const auto      &dof_handler = solver.dof_handler();
-    const auto      &mapping     = solver.mapping();
-    const auto      &state       = solver.state();
-    const auto      &fe          = dof_handler.get_fe();
-    const double     rho         = fluid_params.density;
+    add_forces(solver, step.steady ? 0.0 : step.dt, values);
+    add_point_values(solver, values);
+    add_boundary_integrals(solver, values);
+    add_exact_errors(solver, step, values);
+    return values;
+  }
 
-    // Forces
+
+
+  template <int dim>
+  void
+  FluidFunctionals<dim>::add_forces(FluidSolver<dim> &solver,
+                                    const double      dt,
+                                    FunctionalValues &values)
+  {
+    const double rho = fluid_params.density;
     for (auto &g : forces)
       {
         solver.reaction_residual(g.ids, g.cell_filter, dt, reaction);
@@ -463,14 +494,23 @@ namespace valvefsi
             values.emplace_back("c_L(" + g.name + ")", scale * lift);
           }
       }
+  }
 
+
+
+  template <int dim>
+  void
+  FluidFunctionals<dim>::add_point_values(FluidSolver<dim> &solver,
+                                          FunctionalValues &values)
+  {
+    const auto &dof_handler = solver.dof_handler();
     // Point pressures (located again whenever the mesh moved)
     if (!all_points.empty() &&
         (!points_ready || solver.geometry_version() != points_version))
       {
         point_cache.reinit(all_points,
                            dof_handler.get_triangulation(),
-                           mapping);
+                           solver.mapping());
         check_input(point_cache.all_points_found(),
                     "Fluid/Functionals",
                     "Pressure points",
@@ -479,151 +519,168 @@ namespace valvefsi
         points_ready   = true;
         points_version = solver.geometry_version();
       }
-    if (points_ready)
+    if (!points_ready)
+      return;
+    const auto   v = dealii::VectorTools::point_values<dim + 1>(point_cache,
+                                                              dof_handler,
+                                                              solver.state());
+    unsigned int k = 0;
+    for (const auto &np : pressure_points)
+      values.emplace_back("p(" + np.name + ")", v[k++][dim]);
+    for (const auto &np : pressure_differences)
       {
-        const auto   v = dealii::VectorTools::point_values<dim + 1>(point_cache,
-                                                                  dof_handler,
-                                                                  state);
-        unsigned int k = 0;
-        for (const auto &np : pressure_points)
-          values.emplace_back("p(" + np.name + ")", v[k++][dim]);
-        for (const auto &np : pressure_differences)
-          {
-            const double pa = v[k++][dim];
-            const double pb = v[k++][dim];
-            values.emplace_back("dp(" + np.name + ")", pa - pb);
-          }
-        const char *axis[] = {"u", "v", "w"};
-        for (const auto &np : velocity_points)
-          {
-            for (unsigned int c = 0; c < dim; ++c)
-              values.emplace_back(std::string(axis[c]) + "(" + np.name + ")",
-                                  v[k][c]);
-            ++k;
-          }
+        const double pa = v[k++][dim];
+        const double pb = v[k++][dim];
+        values.emplace_back("dp(" + np.name + ")", pa - pb);
       }
-
-    // Flow rates and mean pressures
-    if (!flow_boundaries.empty() || !mean_pressure_boundaries.empty())
+    const char *axis[] = {"u", "v", "w"};
+    for (const auto &np : velocity_points)
       {
-        const dealii::QGauss<dim - 1>            qf(fe.degree + 1);
-        dealii::FEFaceValues<dim>                fv(mapping,
-                                     fe,
-                                     qf,
-                                     dealii::update_values |
-                                       dealii::update_normal_vectors |
-                                       dealii::update_JxW_values);
-        const dealii::FEValuesExtractors::Vector velocities(0);
-        const dealii::FEValuesExtractors::Scalar pressure(dim);
-        std::vector<dealii::Tensor<1, dim>>      u(qf.size());
-        std::vector<double>                      p(qf.size());
-        const auto integrate = [&](const std::string &name, const bool flow) {
-          const auto &ids      = names.ids(name,
-                                      section,
-                                      flow ? "Flow rate boundaries" :
-                                                  "Mean pressure boundaries");
-          double      integral = 0, area = 0;
-          for (const auto &cell : dof_handler.active_cell_iterators())
-            if (cell->is_locally_owned() && cell->at_boundary())
-              for (const auto f : cell->face_indices())
-                if (cell->face(f)->at_boundary() &&
-                    ids.count(cell->face(f)->boundary_id()))
+        for (unsigned int c = 0; c < dim; ++c)
+          values.emplace_back(std::string(axis[c]) + "(" + np.name + ")",
+                              v[k][c]);
+        ++k;
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  FluidFunctionals<dim>::add_boundary_integrals(FluidSolver<dim> &solver,
+                                                FunctionalValues &values) const
+  {
+    if (flow_boundaries.empty() && mean_pressure_boundaries.empty())
+      return;
+    const auto                              &dof_handler = solver.dof_handler();
+    const auto                              &state       = solver.state();
+    const auto                              &fe          = dof_handler.get_fe();
+    const dealii::QGauss<dim - 1>            qf(fe.degree + 1);
+    dealii::FEFaceValues<dim>                fv(solver.mapping(),
+                                 fe,
+                                 qf,
+                                 dealii::update_values |
+                                   dealii::update_normal_vectors |
+                                   dealii::update_JxW_values);
+    const dealii::FEValuesExtractors::Vector velocities(0);
+    const dealii::FEValuesExtractors::Scalar pressure(dim);
+    std::vector<dealii::Tensor<1, dim>>      u(qf.size());
+    std::vector<double>                      p(qf.size());
+    // Flow rate int u.n ds (flow) or mean pressure int p ds / int ds
+    const auto integrate = [&](const std::string &name, const bool flow) {
+      const auto &ids =
+        names.ids(name,
+                  section,
+                  flow ? "Flow rate boundaries" : "Mean pressure boundaries");
+      double integral = 0, area = 0;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && cell->at_boundary())
+          for (const auto f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                ids.count(cell->face(f)->boundary_id()))
+              {
+                fv.reinit(cell, f);
+                if (flow)
+                  fv[velocities].get_function_values(state, u);
+                else
+                  fv[pressure].get_function_values(state, p);
+                for (unsigned int q = 0; q < qf.size(); ++q)
                   {
-                    fv.reinit(cell, f);
-                    if (flow)
-                      fv[velocities].get_function_values(state, u);
-                    else
-                      fv[pressure].get_function_values(state, p);
-                    for (unsigned int q = 0; q < qf.size(); ++q)
-                      {
-                        integral += (flow ? u[q] * fv.normal_vector(q) : p[q]) *
-                                    fv.JxW(q);
-                        area += fv.JxW(q);
-                      }
+                    integral +=
+                      (flow ? u[q] * fv.normal_vector(q) : p[q]) * fv.JxW(q);
+                    area += fv.JxW(q);
                   }
-          integral = dealii::Utilities::MPI::sum(integral, comm);
-          area     = dealii::Utilities::MPI::sum(area, comm);
-          return flow ? integral :
-                        (area > 0 ? integral / area :
-                                    std::numeric_limits<double>::quiet_NaN());
-        };
-        for (const auto &b : flow_boundaries)
-          values.emplace_back("Q(" + b + ")", integrate(b, true));
-        for (const auto &b : mean_pressure_boundaries)
-          values.emplace_back("p_mean(" + b + ")", integrate(b, false));
-      }
+              }
+      integral = dealii::Utilities::MPI::sum(integral, comm);
+      area     = dealii::Utilities::MPI::sum(area, comm);
+      return flow ? integral :
+                    (area > 0 ? integral / area :
+                                std::numeric_limits<double>::quiet_NaN());
+    };
+    for (const auto &b : flow_boundaries)
+      values.emplace_back("Q(" + b + ")", integrate(b, true));
+    for (const auto &b : mean_pressure_boundaries)
+      values.emplace_back("p_mean(" + b + ")", integrate(b, false));
+  }
 
-    // Errors against an exact solution
-    if (exact && !step.final && step.step % params.exact_interval != 0)
+
+
+  template <int dim>
+  void
+  FluidFunctionals<dim>::add_exact_errors(FluidSolver<dim>   &solver,
+                                          const TimeStepInfo &step,
+                                          FunctionalValues   &values) const
+  {
+    if (!exact)
+      return;
+    if (!step.final && step.step % params.exact_interval != 0)
       {
         const double nan = std::numeric_limits<double>::quiet_NaN();
         values.emplace_back("L2_u_error", nan);
         values.emplace_back("H1_u_error", nan);
         values.emplace_back("L2_p_error", nan);
+        return;
       }
-    else if (exact)
-      {
-        exact->function().set_time(solver.time());
-        const dealii::QGauss<dim>                        quad(fe.degree + 2);
-        dealii::FEValues<dim>                            fv(mapping,
-                                 fe,
-                                 quad,
-                                 dealii::update_values |
-                                   dealii::update_gradients |
-                                   dealii::update_quadrature_points |
-                                   dealii::update_JxW_values);
-        const dealii::FEValuesExtractors::Vector         velocities(0);
-        const dealii::FEValuesExtractors::Scalar         pressure(dim);
-        std::vector<dealii::Tensor<1, dim>>              u(quad.size());
-        std::vector<dealii::Tensor<2, dim>>              grad_u(quad.size());
-        std::vector<double>                              p(quad.size());
-        std::vector<dealii::Vector<double>>              ex(quad.size(),
-                                               dealii::Vector<double>(dim + 1));
-        std::vector<std::vector<dealii::Tensor<1, dim>>> ex_grad(
-          quad.size(), std::vector<dealii::Tensor<1, dim>>(dim + 1));
-        double e_u = 0, e_grad = 0, e_p = 0, e_p_sum = 0, volume = 0;
-        for (const auto &cell : dof_handler.active_cell_iterators())
-          if (cell->is_locally_owned())
+    exact->function().set_time(solver.time());
+    const auto                              &dof_handler = solver.dof_handler();
+    const auto                              &state       = solver.state();
+    const auto                              &fe          = dof_handler.get_fe();
+    const dealii::QGauss<dim>                quad(fe.degree + 2);
+    dealii::FEValues<dim>                    fv(solver.mapping(),
+                             fe,
+                             quad,
+                             dealii::update_values | dealii::update_gradients |
+                               dealii::update_quadrature_points |
+                               dealii::update_JxW_values);
+    const dealii::FEValuesExtractors::Vector velocities(0);
+    const dealii::FEValuesExtractors::Scalar pressure(dim);
+    std::vector<dealii::Tensor<1, dim>>      u(quad.size());
+    std::vector<dealii::Tensor<2, dim>>      grad_u(quad.size());
+    std::vector<double>                      p(quad.size());
+    std::vector<dealii::Vector<double>>      ex(quad.size(),
+                                           dealii::Vector<double>(dim + 1));
+    std::vector<std::vector<dealii::Tensor<1, dim>>> ex_grad(
+      quad.size(), std::vector<dealii::Tensor<1, dim>>(dim + 1));
+    double e_u = 0, e_grad = 0, e_p = 0, e_p_sum = 0, volume = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fv.reinit(cell);
+          fv[velocities].get_function_values(state, u);
+          fv[velocities].get_function_gradients(state, grad_u);
+          fv[pressure].get_function_values(state, p);
+          exact->function().vector_value_list(fv.get_quadrature_points(), ex);
+          exact->function().vector_gradient_list(fv.get_quadrature_points(),
+                                                 ex_grad);
+          for (unsigned int q = 0; q < quad.size(); ++q)
             {
-              fv.reinit(cell);
-              fv[velocities].get_function_values(state, u);
-              fv[velocities].get_function_gradients(state, grad_u);
-              fv[pressure].get_function_values(state, p);
-              exact->function().vector_value_list(fv.get_quadrature_points(),
-                                                  ex);
-              exact->function().vector_gradient_list(fv.get_quadrature_points(),
-                                                     ex_grad);
-              for (unsigned int q = 0; q < quad.size(); ++q)
+              const double w = fv.JxW(q);
+              for (unsigned int i = 0; i < dim; ++i)
                 {
-                  const double w = fv.JxW(q);
-                  for (unsigned int i = 0; i < dim; ++i)
-                    {
-                      e_u +=
-                        dealii::Utilities::fixed_power<2>(u[q][i] - ex[q][i]) *
-                        w;
-                      for (unsigned int k = 0; k < dim; ++k)
-                        e_grad += dealii::Utilities::fixed_power<2>(
-                                    grad_u[q][i][k] - ex_grad[q][i][k]) *
-                                  w;
-                    }
-                  const double ep = p[q] - ex[q][dim];
-                  e_p += ep * ep * w;
-                  e_p_sum += ep * w;
-                  volume += w;
+                  e_u +=
+                    dealii::Utilities::fixed_power<2>(u[q][i] - ex[q][i]) * w;
+                  for (unsigned int k = 0; k < dim; ++k)
+                    e_grad += dealii::Utilities::fixed_power<2>(
+                                grad_u[q][i][k] - ex_grad[q][i][k]) *
+                              w;
                 }
+              const double ep = p[q] - ex[q][dim];
+              e_p += ep * ep * w;
+              e_p_sum += ep * w;
+              volume += w;
             }
-        e_u     = dealii::Utilities::MPI::sum(e_u, comm);
-        e_grad  = dealii::Utilities::MPI::sum(e_grad, comm);
-        e_p     = dealii::Utilities::MPI::sum(e_p, comm);
-        e_p_sum = dealii::Utilities::MPI::sum(e_p_sum, comm);
-        volume  = dealii::Utilities::MPI::sum(volume, comm);
-        if (params.exact_pressure_up_to_constant)
-          e_p -= e_p_sum * e_p_sum / volume;
-        values.emplace_back("L2_u_error", std::sqrt(std::max(e_u, 0.0)));
-        values.emplace_back("H1_u_error", std::sqrt(std::max(e_grad, 0.0)));
-        values.emplace_back("L2_p_error", std::sqrt(std::max(e_p, 0.0)));
-      }
-    return values;
+        }
+    e_u     = dealii::Utilities::MPI::sum(e_u, comm);
+    e_grad  = dealii::Utilities::MPI::sum(e_grad, comm);
+    e_p     = dealii::Utilities::MPI::sum(e_p, comm);
+    e_p_sum = dealii::Utilities::MPI::sum(e_p_sum, comm);
+    volume  = dealii::Utilities::MPI::sum(volume, comm);
+    // (a pressure up to a constant: the error of the best constant shift)
+    if (params.exact_pressure_up_to_constant)
+      e_p -= e_p_sum * e_p_sum / volume;
+    values.emplace_back("L2_u_error", std::sqrt(std::max(e_u, 0.0)));
+    values.emplace_back("H1_u_error", std::sqrt(std::max(e_grad, 0.0)));
+    values.emplace_back("L2_p_error", std::sqrt(std::max(e_p, 0.0)));
   }
 
 

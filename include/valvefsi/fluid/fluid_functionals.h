@@ -5,10 +5,10 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 
+#include <valvefsi/core/boundary_names.h>
 #include <valvefsi/core/component.h>
 #include <valvefsi/core/expression.h>
 #include <valvefsi/fluid/fluid_solver.h>
-#include <valvefsi/core/boundary_names.h>
 
 #include <memory>
 #include <set>
@@ -98,6 +98,45 @@ namespace valvefsi
 
     dealii::Point<dim>
     parse_point(const std::string &text, const std::string &entry) const;
+
+    /// Force boundaries: groups separated by ';', names by ','.
+    void
+    parse_force_groups();
+
+    /// "[name:] x, y(, z)" items separated by ';' (@p n_points points
+    /// separated by '|' per item); unnamed items are prefix + counter.
+    std::vector<NamedPoints>
+    parse_named_points(const std::string &list,
+                       const std::string &entry,
+                       const std::string &prefix,
+                       const unsigned int n_points) const;
+
+    /// Boundary names separated by ',' (checked against the known names).
+    std::vector<std::string>
+    parse_boundary_list(const std::string &list,
+                        const std::string &entry) const;
+
+    /// F_x.., drag, lift (and c_D, c_L) of every force group: the
+    /// consistent reaction of the residual at t_{n+1}.
+    void
+    add_forces(FluidSolver<dim> &solver,
+               const double      dt,
+               FunctionalValues &values);
+
+    /// p, dp, u, v(, w) at points (located again when the mesh moved).
+    void
+    add_point_values(FluidSolver<dim> &solver, FunctionalValues &values);
+
+    /// Q (flow rates) and p_mean (mean pressures) of boundaries.
+    void
+    add_boundary_integrals(FluidSolver<dim> &solver,
+                           FunctionalValues &values) const;
+
+    /// L2/H1 errors against the exact solution (NaN between intervals).
+    void
+    add_exact_errors(FluidSolver<dim>   &solver,
+                     const TimeStepInfo &step,
+                     FunctionalValues   &values) const;
 
     const FluidFunctionalParameters &params;
     const FluidParameters           &fluid_params;
