@@ -249,26 +249,31 @@ namespace valvefsi
                                const VmsShapes<dim>      &shapes,
                                double                    *R) const
   {
-    const unsigned int n_s = shapes.n_s;
-    const double      *Nw  = shapes.Nw;
-    const auto        &dNw = shapes.dNw;
+    // (local copies: the compiler then knows that R does not alias them)
+    const dealii::Tensor<1, dim> A     = fl.A;
+    const dealii::Tensor<2, dim> B     = fl.B;
+    const dealii::Tensor<1, dim> vp    = fl.vp;
+    const double                 div_u = fl.div_u;
+    const unsigned int           n_s   = shapes.n_s;
+    const double                *Nw    = shapes.Nw;
+    const auto                   dNw   = shapes.dNw;
     for (unsigned int i = 0; i < dim; ++i)
       {
         double *r = &R[i * n_s];
         for (unsigned int a = 0; a < n_s; ++a)
           {
-            double v = Nw[a] * fl.A[i];
+            double v = Nw[a] * A[i];
             for (unsigned int k = 0; k < dim; ++k)
-              v += dNw[k][a] * fl.B[i][k];
+              v += dNw[k][a] * B[i][k];
             r[a] += v;
           }
       }
     double *r = &R[dim * n_s];
     for (unsigned int a = 0; a < n_s; ++a)
       {
-        double v = Nw[a] * fl.div_u;
+        double v = Nw[a] * div_u;
         for (unsigned int k = 0; k < dim; ++k)
-          v -= dNw[k][a] * fl.vp[k];
+          v -= dNw[k][a] * vp[k];
         r[a] += v;
       }
   }
@@ -406,7 +411,7 @@ namespace valvefsi
         }
     const unsigned int n_s = shapes.n_s;
     const double      *Nw  = shapes.Nw;
-    const auto        &dNw = shapes.dNw;
+    const auto         dNw = shapes.dNw;
     for (unsigned int i = 0; i < dim; ++i)
       {
         double *k_ij = &K[((i * n_c + j) * n_s + b) * n_s];
