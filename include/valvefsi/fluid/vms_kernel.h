@@ -1,6 +1,7 @@
 #ifndef valvefsi_fluid_vms_kernel_h
 #define valvefsi_fluid_vms_kernel_h
 
+#include <deal.II/base/config.h>
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/tensor.h>
 
@@ -120,6 +121,10 @@ namespace valvefsi
    * Results go into block storage R[c n_s + a] and
    * K[((c n_c + d) n_s + b) n_s + a] (test component c and function a, trial
    * component d and function b, n_c = dim + 1, the pressure last).
+   *
+   * The member functions are forced inline: they run per quadrature point
+   * and trial function, where a call (and the copies of its tensor
+   * arguments) costs a measurable part of the assembly.
    */
   template <int dim>
   class VmsKernel
@@ -132,11 +137,11 @@ namespace valvefsi
     {}
 
     /// tau_M, tau_C, taubar, the fine scales and the residual fluxes.
-    inline void
+    DEAL_II_ALWAYS_INLINE inline void
     point_fluxes(const VmsPointValues<dim> &v, VmsPointFluxes<dim> &out) const;
 
     /// R += the residual of the point (fluxes against the test functions).
-    inline void
+    DEAL_II_ALWAYS_INLINE inline void
     add_residual(const VmsPointFluxes<dim> &fl,
                  const VmsShapes<dim>      &shapes,
                  double                    *R) const;
@@ -146,7 +151,7 @@ namespace valvefsi
      * u_{n+1} and the pressure, including the dependence of tau_M, tau_C
      * (through the advective velocity) and of taubar (through u').
      */
-    inline void
+    DEAL_II_ALWAYS_INLINE inline void
     add_tangent(const VmsPointValues<dim> &v,
                 const VmsPointFluxes<dim> &fl,
                 const VmsShapes<dim>      &shapes,
@@ -164,7 +169,7 @@ namespace valvefsi
     };
 
     /// Columns of the trial function (component j < dim, function b).
-    inline void
+    DEAL_II_ALWAYS_INLINE inline void
     add_velocity_trial(const unsigned int         j,
                        const unsigned int         b,
                        const VmsPointValues<dim> &v,
@@ -178,7 +183,7 @@ namespace valvefsi
      * the variations of u' (dvp), grad u u' (dg), taubar (dtb) and the direct
      * parts dA, dB of the momentum fluxes and dC of the continuity value.
      */
-    inline void
+    DEAL_II_ALWAYS_INLINE inline void
     add_trial(const unsigned int            j,
               const unsigned int            b,
               const VmsPointFluxes<dim>    &fl,
@@ -197,7 +202,7 @@ namespace valvefsi
 
 
   template <int dim>
-  inline void
+  DEAL_II_ALWAYS_INLINE inline void
   VmsKernel<dim>::point_fluxes(const VmsPointValues<dim> &v,
                                VmsPointFluxes<dim>       &out) const
   {
@@ -244,7 +249,7 @@ namespace valvefsi
 
 
   template <int dim>
-  inline void
+  DEAL_II_ALWAYS_INLINE inline void
   VmsKernel<dim>::add_residual(const VmsPointFluxes<dim> &fl,
                                const VmsShapes<dim>      &shapes,
                                double                    *R) const
@@ -281,7 +286,7 @@ namespace valvefsi
 
 
   template <int dim>
-  inline void
+  DEAL_II_ALWAYS_INLINE inline void
   VmsKernel<dim>::add_tangent(const VmsPointValues<dim> &v,
                               const VmsPointFluxes<dim> &fl,
                               const VmsShapes<dim>      &shapes,
@@ -324,7 +329,7 @@ namespace valvefsi
 
 
   template <int dim>
-  inline void
+  DEAL_II_ALWAYS_INLINE inline void
   VmsKernel<dim>::add_velocity_trial(const unsigned int         j,
                                      const unsigned int         b,
                                      const VmsPointValues<dim> &v,
@@ -380,7 +385,7 @@ namespace valvefsi
 
 
   template <int dim>
-  inline void
+  DEAL_II_ALWAYS_INLINE inline void
   VmsKernel<dim>::add_trial(const unsigned int            j,
                             const unsigned int            b,
                             const VmsPointFluxes<dim>    &fl,
