@@ -91,6 +91,37 @@ namespace valvefsi
         dofs;
     };
 
+    /// Force boundaries: groups separated by ';', names by ','.
+    void
+    parse_force_groups();
+
+    /// Boundary names separated by ',' (checked against the known names).
+    std::vector<std::string>
+    parse_boundary_list(const std::string &list,
+                        const std::string &entry) const;
+
+    /// F_x.., drag, lift (and c_D, c_L) of every force group: the
+    /// consistent reaction of the residual at t_{n+1}.
+    void
+    add_forces(FluidSolver<dim> &solver,
+               const double      dt,
+               FunctionalValues &values);
+
+    /// p, dp, u, v(, w) at points (located again when the mesh moved).
+    void
+    add_point_values(FluidSolver<dim> &solver, FunctionalValues &values);
+
+    /// Q (flow rates) and p_mean (mean pressures) of boundaries.
+    void
+    add_boundary_integrals(FluidSolver<dim> &solver,
+                           FunctionalValues &values) const;
+
+    /// L2/H1 errors against the exact solution (NaN between intervals).
+    void
+    add_exact_errors(FluidSolver<dim>   &solver,
+                     const TimeStepInfo &step,
+                     FunctionalValues   &values) const;
+
     const FluidFunctionalParameters &params;
     const FluidParameters           &fluid_params;
     const BoundaryNames             &names;
