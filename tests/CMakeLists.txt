@@ -54,3 +54,8 @@ valvefsi_test(NAME tools/layering LABEL quick COMMAND
 valvefsi_test(NAME tools/layering-detects-violation LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/layering.py --root ${CMAKE_SOURCE_DIR}
   --self-test)
+# Small functions (doc/design.md): none over 150 lines in fluid/, app/ and
+# linear_algebra/.
+valvefsi_test(NAME tools/function-length LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/function_length.py --root ${CMAKE_SOURCE_DIR}
+  --max 150 --list 5 fluid app linear_algebra)
