@@ -1,4 +1,3 @@
-#include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -10,10 +9,9 @@
 
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/fluid/fluid_solver.h>
+#include <valvefsi/linear_algebra/newton_solver.h>
 
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 
 namespace valvefsi
 {
@@ -736,108 +734,88 @@ namespace valvefsi
 
 
 
+  /**
+   * The fluid problem of one step (or the steady problem) for the
+   * NewtonSolver. The iterate is FluidSolver::iterate; the fields of the
+   * assembly (rates, velocities at the intermediate time levels) follow it
+   * in set_iterate(). The fluid's residual vector holds R; the update
+   * solves J dx = -R with the fluid's LinearSolver.
+   */
+  template <int dim>
+  class FluidSolver<dim>::NewtonAdapter : public NewtonProblem
+  {
+  public:
+    NewtonAdapter(FluidSolver<dim> &fluid, const TimeStepInfo *step)
+      : fluid(fluid)
+      , step(step)
+    {}
+
+    std::string
+    name() const override
+    {
+      return "fluid";
+    }
+
+    double
+    residual(const bool with_jacobian) override
+    {
+      return fluid.assemble_residual(step, with_jacobian);
+    }
+
+    LinearSolve
+    solve_for_update(const double tolerance,
+                     const bool   first_iteration) override
+    {
+      fluid.residual *= -1.0;
+      LinearSolver::Result lin;
+      {
+        dealii::TimerOutput::Scope scope(fluid.context.timer,
+                                         "fluid: linear solve");
+        lin = fluid.solver.solve(fluid.jacobian,
+                                 fluid.update,
+                                 fluid.residual,
+                                 first_iteration,
+                                 tolerance,
+                                 fluid.low_rank);
+      }
+      fluid.zero_constraints.distribute(fluid.update);
+      return lin.newton_outcome();
+    }
+
+    void
+    save_iterate() override
+    {
+      fluid.previous = fluid.iterate;
+    }
+
+    void
+    set_iterate(const double alpha) override
+    {
+      fluid.iterate = fluid.previous;
+      fluid.iterate.add(alpha, fluid.update);
+      fluid.compute_fields(step);
+    }
+
+  private:
+    FluidSolver<dim>         &fluid;
+    const TimeStepInfo *const step;
+  };
+
+
+
   template <int dim>
   SolveReport
   FluidSolver<dim>::newton(const TimeStepInfo *step)
   {
-    const auto                &np = params.newton;
-    SolveReport                report;
-    dealii::ConditionalOStream pout(std::cout,
-                                    context.verbosity >= 2 &&
-                                      dealii::Utilities::MPI::this_mpi_process(
-                                        context.mpi_communicator) == 0);
-
+    const bool verbose =
+      context.verbosity >= 2 &&
+      dealii::Utilities::MPI::this_mpi_process(context.mpi_communicator) == 0;
     compute_fields(step);
-    // The first iteration always needs a Jacobian: assemble it with the
-    // initial residual.
-    double       r          = assemble_residual(step, true);
-    double       r_previous = 0;
-    const double r0         = r;
-    report.initial_residual = r0;
-    const double tol =
-      std::max(np.absolute_tolerance, np.relative_tolerance * r0);
-    pout << "    fluid Newton: |R_0| = " << std::scientific
-         << std::setprecision(3) << r0 << std::endl;
-
-    for (unsigned int it = 0;; ++it)
-      {
-        if (!std::isfinite(r))
-          {
-            report.converged = false;
-            report.diverged  = true;
-            report.message   = "the fluid residual is not a number";
-            break;
-          }
-        if (r <= tol)
-          {
-            report.converged = true;
-            break;
-          }
-        if (it == np.max_iterations)
-          {
-            report.converged = false;
-            std::ostringstream m;
-            m << "fluid Newton did not converge in " << it
-              << " iterations (|R| = " << std::scientific << r << ", tolerance "
-              << tol << ")";
-            report.message = m.str();
-            break;
-          }
-        const bool new_jacobian =
-          it > 0 && (np.jacobian_update == "every iteration" ||
-                     (np.jacobian_update == "adaptive" &&
-                      r > np.reuse_factor * r_previous));
-        if (new_jacobian)
-          assemble_residual(step, true);
-
-        residual *= -1.0;
-        LinearSolver::Result lin;
-        const double eta = solver.forcing_term(it, r, r_previous, tol);
-        {
-          dealii::TimerOutput::Scope scope(context.timer,
-                                           "fluid: linear solve");
-          lin =
-            solver.solve(jacobian, update, residual, it == 0, eta, low_rank);
-        }
-        report.linear_iterations += lin.iterations;
-        zero_constraints.distribute(update);
-
-        previous     = iterate;
-        double alpha = 1.0;
-        double r_new = r;
-        for (unsigned int ls = 0;; ++ls)
-          {
-            iterate = previous;
-            iterate.add(alpha, update);
-            compute_fields(step);
-            r_new = assemble_residual(step, false);
-            if (!np.line_search || r_new < (1.0 - 1e-4 * alpha) * r ||
-                ls >= np.max_line_search)
-              break;
-            alpha *= 0.5;
-          }
-        ++report.nonlinear_iterations;
-        pout << "    it " << it + 1 << ": |R| = " << std::scientific
-             << std::setprecision(3) << r_new << "  GMRES " << lin.iterations
-             << " (tol " << std::setprecision(1) << eta << ")"
-             << (lin.rebuilt ? " (new preconditioner)" : "")
-             << (lin.converged ? "" : " (not converged)")
-             << (alpha < 1 ? "  step " + std::to_string(alpha) : "")
-             << std::endl;
-        if (std::isfinite(r_new) && r_new > 1e12 * std::max(r0, 1e-300))
-          {
-            report.converged = false;
-            report.diverged  = true;
-            report.message   = "the fluid residual grew by more than 1e12";
-            r                = r_new;
-            break;
-          }
-        r_previous = r;
-        r          = r_new;
-      }
-    report.final_residual = r;
-    report.accepted =
-      report.converged || (!report.diverged && np.accept_unconverged);
+    NewtonAdapter      problem(*this, step);
+    const NewtonSolver newton_solver(params.newton,
+                                     ForcingTerm(solver.parameters()),
+                                     verbose ? &std::cout : nullptr);
+    const SolveReport  report = newton_solver.solve(problem);
     if (report.accepted)
       update_state(step);
     return report;
@@ -902,7 +880,7 @@ namespace valvefsi
       b.second->begin_step(&step);
     make_constraints(step.t_new);
     iterate = old_solution;
-    if (params.newton.predictor == "constant rate")
+    if (params.newton.predictor == NewtonParameters::Predictor::constant_rate)
       {
         // u_{n+1} = u_n + dt udot_n on the velocity; the pressure unknown
         // keeps its value.

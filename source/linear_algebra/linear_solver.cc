@@ -206,7 +206,7 @@ namespace valvefsi
     /// matrix + sum_j c_j v_j v_j^T
     struct LowRankOperator
     {
-      const dealii::TrilinosWrappers::SparseMatrix      &matrix;
+      const dealii::TrilinosWrappers::SparseMatrix &matrix;
       const std::vector<LinearSolver::LowRankTerm> &terms;
 
       void
@@ -225,7 +225,7 @@ namespace valvefsi
     class WoodburyInverse
     {
     public:
-      WoodburyInverse(const Inverse                                     &P,
+      WoodburyInverse(const Inverse                                &P,
                       const std::vector<LinearSolver::LowRankTerm> &terms)
         : P(P)
         , terms(terms)
@@ -267,7 +267,7 @@ namespace valvefsi
 
     private:
       const Inverse                                     &P;
-      const std::vector<LinearSolver::LowRankTerm> &terms;
+      const std::vector<LinearSolver::LowRankTerm>      &terms;
       const unsigned int                                 k;
       std::vector<dealii::TrilinosWrappers::MPI::Vector> Z;
       dealii::FullMatrix<double>                         S_inverse;
@@ -295,9 +295,8 @@ namespace valvefsi
 
 
   void
-  LinearSolver::set_constant_modes(
-    const std::vector<std::vector<bool>> &modes,
-    const bool                            higher_order_)
+  LinearSolver::set_constant_modes(const std::vector<std::vector<bool>> &modes,
+                                   const bool higher_order_)
   {
     constant_modes = modes;
     higher_order   = higher_order_;
@@ -362,41 +361,25 @@ namespace valvefsi
 
 
 
-  double
-  LinearSolver::forcing_term(const unsigned int iteration,
-                                  const double       residual,
-                                  const double       previous_residual,
-                                  const double       newton_tolerance)
+  NewtonProblem::LinearSolve
+  LinearSolver::Result::newton_outcome() const
   {
-    const double eta_min = params.relative_tolerance;
-    const double eta_max = 0.1;
-    if (!params.adaptive_tolerance)
-      return eta_min;
-    double eta = params.initial_tolerance;
-    if (iteration > 0 && previous_residual > 0)
-      {
-        const double ratio     = residual / previous_residual;
-        eta                    = 0.9 * ratio * ratio;
-        const double safeguard = 0.9 * last_forcing * last_forcing;
-        if (safeguard > 0.1)
-          eta = std::max(eta, safeguard);
-      }
-    eta = std::min(std::max(eta, eta_min), eta_max);
-    // no oversolving: a reduction to half the Newton tolerance suffices
-    if (residual > 0)
-      eta = std::max(eta, std::min(eta_max, 0.5 * newton_tolerance / residual));
-    last_forcing = eta;
-    return eta;
+    NewtonProblem::LinearSolve outcome;
+    outcome.iterations = iterations;
+    outcome.converged  = converged;
+    if (rebuilt)
+      outcome.note = " (new preconditioner)";
+    return outcome;
   }
 
 
 
   LinearSolver::Result
   LinearSolver::iterate(const dealii::TrilinosWrappers::SparseMatrix &A,
-                             dealii::TrilinosWrappers::MPI::Vector        &x,
-                             const dealii::TrilinosWrappers::MPI::Vector  &b,
-                             const unsigned int              max_iterations,
-                             const std::vector<LowRankTerm> &low_rank)
+                        dealii::TrilinosWrappers::MPI::Vector        &x,
+                        const dealii::TrilinosWrappers::MPI::Vector  &b,
+                        const unsigned int              max_iterations,
+                        const std::vector<LowRankTerm> &low_rank)
   {
     Result        result;
     dealii::Timer timer;
@@ -434,14 +417,14 @@ namespace valvefsi
 
   LinearSolver::Result
   LinearSolver::solve(const dealii::TrilinosWrappers::SparseMatrix &A,
-                           dealii::TrilinosWrappers::MPI::Vector        &x,
-                           const dealii::TrilinosWrappers::MPI::Vector  &b,
-                           const bool                      new_step,
-                           const double                    tolerance,
-                           const std::vector<LowRankTerm> &low_rank)
+                      dealii::TrilinosWrappers::MPI::Vector        &x,
+                      const dealii::TrilinosWrappers::MPI::Vector  &b,
+                      const bool                                    new_step,
+                      const double                                  tolerance,
+                      const std::vector<LowRankTerm>               &low_rank)
   {
     relative_tolerance = tolerance;
-    using Rebuild = LinearSolverParameters::Rebuild;
+    using Rebuild      = LinearSolverParameters::Rebuild;
     if (params.solver == LinearSolverParameters::Solver::direct)
       {
         dealii::Timer                          timer;

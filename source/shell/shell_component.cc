@@ -3,6 +3,7 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 
 #include <valvefsi/core/input_error.h>
+#include <valvefsi/linear_algebra/newton_solver.h>
 #include <valvefsi/shell/patch_generators.h>
 #include <valvefsi/shell/patch_io.h>
 #include <valvefsi/shell/shell_assembly.h>
@@ -416,101 +417,153 @@ namespace valvefsi
 
 
 
+    /**
+     * The shell problem of one (load or time) step for the NewtonSolver.
+     * Every residual evaluation first searches the contact pairs at the
+     * iterate (they decide the sparsity of the tangent), then assembles the
+     * residual with the tangent, and makes the increment constraints that
+     * take the iterate to the prescribed displacements. Converged when the
+     * residual of the free DoFs is small relative to the magnitude of the
+     * forces, max(|f_int|, |f_ext|), and the prescribed displacements are
+     * reached. The update is a direct solve; a singular tangent (a
+     * mechanism, a buckled state) stops the iteration as diverged.
+     */
+    template <int dim>
+    class ShellComponent<dim>::NewtonAdapter : public NewtonProblem
+    {
+    public:
+      NewtonAdapter(ShellComponent<dim> &shell, const Target &target)
+        : shell(shell)
+        , target(target)
+        , time(target.step ? target.step->t_new : target.time)
+        , du(shell.u.size())
+        , rhs(shell.u.size())
+      {}
+
+      std::string
+      name() const override
+      {
+        return "shell";
+      }
+
+      bool
+      jacobian_with_every_residual() const override
+      {
+        return true;
+      }
+
+      double
+      residual(const bool with_jacobian) override
+      {
+        if (shell.contact)
+          {
+            dealii::Vector<double> u_eval(shell.u);
+            if (target.step)
+              {
+                const double af = target.step->scheme.alpha_f;
+                u_eval          = shell.u_old;
+                u_eval.add(af, shell.u, -af, shell.u_old);
+              }
+            shell.contact->search(u_eval);
+            shell.rebuild_sparsity();
+          }
+        scale = shell.assemble(target, with_jacobian);
+        // the residual of the free DoFs (tied ones added to their masters)
+        rhs = shell.residual;
+        shell.structure.condense(rhs);
+        const double norm = rhs.l2_norm();
+        shell.constraints->make_increment_constraints(
+          time, target.load_factor, shell.u, false, shell.increment);
+        violation = 0;
+        for (unsigned int i = 0; i < shell.u.size(); ++i)
+          if (shell.increment.is_inhomogeneously_constrained(i))
+            violation =
+              std::max(violation,
+                       std::abs(shell.increment.get_inhomogeneity(i)));
+        return norm;
+      }
+
+      double
+      reference_norm(const double) const override
+      {
+        return scale;
+      }
+
+      bool
+      constraints_satisfied() const override
+      {
+        return violation <= 1e-14 * std::max(1.0, shell.u.linfty_norm());
+      }
+
+      LinearSolve
+      solve_for_update(const double, const bool) override
+      {
+        rhs = shell.residual;
+        rhs *= -1;
+        du = 0;
+        shell.increment.condense(shell.tangent, rhs);
+        dealii::Timer timer;
+        LinearSolve   result;
+        try
+          {
+            shell.direct.initialize(shell.tangent);
+            shell.direct.vmult(du, rhs);
+          }
+        catch (const std::exception &)
+          {
+            result.failure =
+              "the shell's tangent matrix is singular (a mechanism: check "
+              "the boundary conditions and patch joints)";
+            return result;
+          }
+        shell.increment.distribute(du);
+        shell.solve_time += timer.wall_time();
+        result.iterations = 1;
+        return result;
+      }
+
+      void
+      save_iterate() override
+      {
+        saved = shell.u;
+      }
+
+      void
+      set_iterate(const double alpha) override
+      {
+        shell.u = saved;
+        shell.u.add(alpha, du);
+      }
+
+    private:
+      ShellComponent<dim>   &shell;
+      const Target           target;
+      const double           time; ///< of the prescribed displacements
+      dealii::Vector<double> du, rhs, saved;
+      double                 scale     = 0; ///< of the last residual
+      double                 violation = 0; ///< of the last residual
+    };
+
+
+
     template <int dim>
     SolveReport
     ShellComponent<dim>::newton(const Target &target)
     {
-      SolveReport            report;
-      const unsigned int     n = u.size();
-      const double           t = target.step ? target.step->t_new : target.time;
-      dealii::Vector<double> du(n), rhs(n);
-      for (unsigned int it = 0; it <= params.max_iterations; ++it)
-        {
-          if (contact)
-            {
-              dealii::Vector<double> u_eval(u);
-              if (target.step)
-                {
-                  const double af = target.step->scheme.alpha_f;
-                  u_eval          = u_old;
-                  u_eval.add(af, u, -af, u_old);
-                }
-              contact->search(u_eval);
-              rebuild_sparsity();
-            }
-          const double scale = assemble(target, true);
-          // the residual of the free DoFs (tied ones added to their masters)
-          rhs = residual;
-          structure.condense(rhs);
-          const double norm = rhs.l2_norm();
-          constraints->make_increment_constraints(
-            t, target.load_factor, u, false, increment);
-          double violation = 0;
-          for (unsigned int i = 0; i < n; ++i)
-            if (increment.is_inhomogeneously_constrained(i))
-              violation =
-                std::max(violation, std::abs(increment.get_inhomogeneity(i)));
-          if (it == 0)
-            report.initial_residual = norm;
-          report.final_residual = norm;
-          if (!std::isfinite(norm))
-            {
-              report.converged = false;
-              report.diverged  = true;
-              report.accepted  = false;
-              report.message   = "the shell residual is not a number";
-              return report;
-            }
-          if (context.verbosity >= 2 && is_root)
-            std::cout << "    shell Newton " << it
-                      << ": |R| = " << std::scientific << std::setprecision(3)
-                      << norm << " (scale " << scale << ")" << std::defaultfloat
-                      << std::endl;
-          if (violation <= 1e-14 * std::max(1.0, u.linfty_norm()) &&
-              norm <= std::max(params.absolute_tolerance,
-                               params.relative_tolerance * scale))
-            {
-              report.nonlinear_iterations = it;
-              return report;
-            }
-          if (it == params.max_iterations)
-            break;
-          rhs = residual;
-          rhs *= -1;
-          du = 0;
-          increment.condense(tangent, rhs);
-          dealii::Timer timer;
-          try
-            {
-              direct.initialize(tangent);
-              direct.vmult(du, rhs);
-            }
-          catch (const std::exception &e)
-            {
-              // a singular tangent (a mechanism, a buckled state): the step
-              // failed, the run reports it as diverged
-              report.converged = false;
-              report.diverged  = true;
-              report.accepted  = false;
-              report.message =
-                "the shell's tangent matrix is singular (a mechanism: check "
-                "the boundary conditions and patch joints)";
-              return report;
-            }
-          increment.distribute(du);
-          solve_time += timer.wall_time();
-          u += du;
-          ++report.linear_iterations;
-        }
-      report.nonlinear_iterations = params.max_iterations;
-      report.converged            = false;
-      report.accepted             = false;
-      std::ostringstream msg;
-      msg << "the shell's Newton iteration did not converge in "
-          << params.max_iterations << " iterations (|R| = " << std::scientific
-          << std::setprecision(2) << report.final_residual << ")";
-      report.message = msg.str();
-      return report;
+      NewtonParameters np;
+      np.max_iterations     = params.max_iterations;
+      np.absolute_tolerance = params.absolute_tolerance;
+      np.relative_tolerance = params.relative_tolerance;
+      np.line_search        = false;
+      np.accept_unconverged = false;
+      np.jacobian_update    = NewtonParameters::JacobianUpdate::every_iteration;
+      NewtonAdapter      problem(*this, target);
+      const NewtonSolver newton_solver(np,
+                                       ForcingTerm(),
+                                       context.verbosity >= 2 && is_root ?
+                                         &std::cout :
+                                         nullptr);
+      return newton_solver.solve(problem);
     }
 
 

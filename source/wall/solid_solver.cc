@@ -1,4 +1,3 @@
-#include <deal.II/base/conditional_ostream.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
@@ -6,6 +5,7 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <valvefsi/linear_algebra/newton_solver.h>
 #include <valvefsi/wall/solid_solver.h>
 
 #include <cmath>
@@ -356,17 +356,88 @@ namespace valvefsi
 
 
 
+  /**
+   * The wall problem of one step (or one load step) for the NewtonSolver.
+   * The iterate is SolidSolver::x (d_{n+1}); v, a and the step-level fields
+   * follow it in set_iterate(). The wall's residual vector holds -R, the
+   * right-hand side of the update.
+   */
+  template <int dim>
+  class SolidSolver<dim>::NewtonAdapter : public NewtonProblem
+  {
+  public:
+    /// @p lifted_residual: the residual with the new boundary values put
+    /// into the iterate (the reference of the relative tolerance of a
+    /// lifted first iteration; 0: none).
+    NewtonAdapter(SolidSolver<dim>   &wall,
+                  const TimeStepInfo *step,
+                  const double        lifted_residual)
+      : wall(wall)
+      , step(step)
+      , lifted_residual(lifted_residual)
+    {}
+
+    std::string
+    name() const override
+    {
+      return "wall";
+    }
+
+    double
+    residual(const bool with_jacobian) override
+    {
+      return wall.assemble(wall.evaluation(step), with_jacobian);
+    }
+
+    double
+    reference_norm(const double initial_residual) const override
+    {
+      return std::max(initial_residual, lifted_residual);
+    }
+
+    LinearSolve
+    solve_for_update(const double tolerance,
+                     const bool   first_iteration) override
+    {
+      dealii::Timer timer;
+      const auto    lin = wall.solver.solve(
+        wall.matrix, wall.update, wall.residual, first_iteration, tolerance);
+      wall.solve_time += timer.wall_time();
+      wall.zero_constraints.distribute(wall.update);
+      return lin.newton_outcome();
+    }
+
+    void
+    save_iterate() override
+    {
+      wall.previous = wall.x;
+    }
+
+    void
+    set_iterate(const double alpha) override
+    {
+      wall.x = wall.previous;
+      wall.x.add(alpha, wall.update);
+      wall.compute_fields(step);
+    }
+
+  private:
+    SolidSolver<dim>         &wall;
+    const TimeStepInfo *const step;
+    const double              lifted_residual;
+  };
+
+
+
   template <int dim>
   SolveReport
   SolidSolver<dim>::newton(const TimeStepInfo *step, const bool lifted)
   {
-    const auto                &np = params.newton;
-    SolveReport                report;
-    dealii::ConditionalOStream pout(std::cout,
-                                    context.verbosity >= 2 &&
-                                      dealii::Utilities::MPI::this_mpi_process(
-                                        context.mpi_communicator) == 0);
-    double                     r_lift = 0;
+    const bool verbose =
+      context.verbosity >= 2 &&
+      dealii::Utilities::MPI::this_mpi_process(context.mpi_communicator) == 0;
+    SolveReport lifting; // the iteration counts of the lifted iteration
+    double      r_lift = 0;
     if (lifted)
       {
         // The reference residual for the tolerance: with the new boundary
@@ -396,80 +467,24 @@ namespace valvefsi
         increment.close();
         assemble(evaluation(step), true, &increment);
         const auto lin = solver.solve(matrix, update, residual, true, 1e-12);
-        report.linear_iterations += lin.iterations;
+        lifting.linear_iterations += lin.iterations;
         increment.distribute(update);
         x += update;
-        ++report.nonlinear_iterations;
+        ++lifting.nonlinear_iterations;
       }
+    if (verbose && lifted)
+      std::cout << "    wall: |R| = " << std::scientific << std::setprecision(3)
+                << r_lift << " with the new boundary values, before the "
+                << "lifted first iteration" << std::endl;
     compute_fields(step);
-    double       r          = assemble(evaluation(step), true);
-    double       r_previous = 0;
-    const double r0         = lifted ? std::max(r, r_lift) : r;
-    report.initial_residual = r0;
-    const double tol =
-      std::max(np.absolute_tolerance, np.relative_tolerance * r0);
-    pout << "    wall Newton: |R_0| = " << std::scientific
-         << std::setprecision(3) << r0;
-    if (lifted)
-      pout << " (with the new boundary values), " << r
-           << " after the lifted first iteration";
-    pout << std::endl;
-    for (unsigned int it = 0;; ++it)
-      {
-        if (!std::isfinite(r))
-          {
-            report.converged = false;
-            report.diverged  = true;
-            report.message   = "the wall residual is not a number";
-            break;
-          }
-        if (r <= tol)
-          break;
-        if (it == np.max_iterations)
-          {
-            report.converged = false;
-            std::ostringstream m;
-            m << "wall Newton did not converge in " << it
-              << " iterations (|R| = " << std::scientific << r << ", tolerance "
-              << tol << ")";
-            report.message = m.str();
-            break;
-          }
-        if (it > 0 && (np.jacobian_update == "every iteration" ||
-                       (np.jacobian_update == "adaptive" &&
-                        r > np.reuse_factor * r_previous)))
-          assemble(evaluation(step), true);
-        dealii::Timer timer;
-        const double  eta = solver.forcing_term(it, r, r_previous, tol);
-        const auto lin = solver.solve(matrix, update, residual, it == 0, eta);
-        solve_time += timer.wall_time();
-        report.linear_iterations += lin.iterations;
-        zero_constraints.distribute(update);
-        previous     = x;
-        double alpha = 1.0;
-        double r_new = r;
-        for (unsigned int ls = 0;; ++ls)
-          {
-            x = previous;
-            x.add(alpha, update);
-            compute_fields(step);
-            r_new = assemble(evaluation(step), false);
-            if (!np.line_search || r_new < (1.0 - 1e-4 * alpha) * r ||
-                ls >= np.max_line_search)
-              break;
-            alpha *= 0.5;
-          }
-        ++report.nonlinear_iterations;
-        pout << "    it " << it + 1 << ": |R| = " << std::scientific
-             << std::setprecision(3) << r_new << "  linear " << lin.iterations
-             << (alpha < 1 ? "  step " + std::to_string(alpha) : "")
-             << std::endl;
-        r_previous = r;
-        r          = r_new;
-      }
-    report.final_residual = r;
-    report.accepted =
-      report.converged || (!report.diverged && np.accept_unconverged);
+    NewtonAdapter      problem(*this, step, r_lift);
+    const NewtonSolver newton_solver(params.newton,
+                                     ForcingTerm(solver.parameters()),
+                                     verbose ? &std::cout : nullptr);
+    SolveReport        report = newton_solver.solve(problem);
+    report.nonlinear_iterations += lifting.nonlinear_iterations;
+    report.linear_iterations += lifting.linear_iterations;
+    report.initial_residual = problem.reference_norm(report.initial_residual);
     if (report.accepted)
       {
         d_current = x;

@@ -5,8 +5,8 @@
 #include <deal.II/base/point.h>
 
 #include <valvefsi/core/input_file.h>
-#include <valvefsi/core/newton_parameters.h>
 #include <valvefsi/fluid/stabilization.h>
+#include <valvefsi/linear_algebra/newton_parameters.h>
 
 #include <string>
 

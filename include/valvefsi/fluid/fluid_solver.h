@@ -13,12 +13,12 @@
 
 #include <valvefsi/core/component.h>
 #include <valvefsi/core/generalized_alpha.h>
+#include <valvefsi/coupling/conforming_wall.h>
+#include <valvefsi/coupling/mesh_kinematics.h>
 #include <valvefsi/fluid/boundary_condition.h>
 #include <valvefsi/fluid/fluid_assembler.h>
-#include <valvefsi/linear_algebra/linear_solver.h>
 #include <valvefsi/fluid/fluid_parameters.h>
-#include <valvefsi/coupling/mesh_kinematics.h>
-#include <valvefsi/coupling/conforming_wall.h>
+#include <valvefsi/linear_algebra/linear_solver.h>
 
 #include <map>
 #include <memory>
@@ -209,8 +209,13 @@ namespace valvefsi
     double
     assemble_residual(const TimeStepInfo *step, const bool with_matrix);
 
+    /// The Newton iteration (NewtonSolver) on the fluid problem of @p step
+    /// (nullptr: steady) from the current iterate.
     SolveReport
     newton(const TimeStepInfo *step);
+
+    /// The fluid problem as NewtonSolver sees it.
+    class NewtonAdapter;
 
     void
     update_state(const TimeStepInfo *step);
@@ -254,7 +259,7 @@ namespace valvefsi
     // Ifpack smoothers keep pointers into it): declared first, destroyed
     // last.
     dealii::TrilinosWrappers::SparseMatrix jacobian;
-    LinearSolver                      solver;
+    LinearSolver                           solver;
 
     // owned vectors
     dealii::TrilinosWrappers::MPI::Vector iterate;      ///< u_{n+1}, P
@@ -288,7 +293,7 @@ namespace valvefsi
     // flow-rate coupled conditions
     std::map<const FluidBoundaryCondition<dim> *,
              typename FluidAssembler<dim>::FlowRate>
-                                                flow;
+                                           flow;
     std::vector<LinearSolver::LowRankTerm> low_rank;
 
     // conforming wall

@@ -7,6 +7,8 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <valvefsi/linear_algebra/newton_problem.h>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,23 +45,23 @@ namespace valvefsi
 
     Solver         solver              = Solver::gmres;
     Preconditioner preconditioner      = Preconditioner::ilu;
-    double       relative_tolerance  = 1e-4;
-    bool         adaptive_tolerance  = true;
-    double       initial_tolerance   = 1e-2;
-    double       absolute_tolerance  = 1e-13;
-    unsigned int max_iterations      = 1000;
-    unsigned int restart             = 200;
-    unsigned int ilu_fill            = 1;
-    unsigned int ilu_overlap         = 0;
-    double       ilu_athresh         = 0;
-    double       ilu_rthresh         = 1;
-    unsigned int amg_smoother_sweeps = 1;
-    std::string  amg_smoother        = "ILU";
-    double       amg_threshold       = 0.05;
-    bool         amg_w_cycle         = false;
-    std::string  direct_solver       = "Amesos_Mumps";
-    Rebuild      rebuild             = Rebuild::adaptive;
-    unsigned int rebuild_iterations  = 50;
+    double         relative_tolerance  = 1e-4;
+    bool           adaptive_tolerance  = true;
+    double         initial_tolerance   = 1e-2;
+    double         absolute_tolerance  = 1e-13;
+    unsigned int   max_iterations      = 1000;
+    unsigned int   restart             = 200;
+    unsigned int   ilu_fill            = 1;
+    unsigned int   ilu_overlap         = 0;
+    double         ilu_athresh         = 0;
+    double         ilu_rthresh         = 1;
+    unsigned int   amg_smoother_sweeps = 1;
+    std::string    amg_smoother        = "ILU";
+    double         amg_threshold       = 0.05;
+    bool           amg_w_cycle         = false;
+    std::string    direct_solver       = "Amesos_Mumps";
+    Rebuild        rebuild             = Rebuild::adaptive;
+    unsigned int   rebuild_iterations  = 50;
 
     /// @p default_solver: the default of Solver (gmres or direct).
     static void
@@ -100,6 +102,11 @@ namespace valvefsi
       unsigned int iterations = 0;
       bool         converged  = false;
       bool         rebuilt    = false;
+
+      /// The outcome as a NewtonProblem reports it from solve_for_update()
+      /// (a rebuilt preconditioner noted for the verbose output).
+      NewtonProblem::LinearSolve
+      newton_outcome() const;
     };
 
     /// A term c v v^T added to the matrix (flow-rate coupled outflows).
@@ -120,9 +127,17 @@ namespace valvefsi
     void
     invalidate();
 
+    /// The parameters it was made with (e.g. for the ForcingTerm of the
+    /// Newton iteration that calls it).
+    const LinearSolverParameters &
+    parameters() const
+    {
+      return params;
+    }
+
     /**
      * Solve with relative tolerance @p tolerance on ||b|| (see
-     * forcing_term()). @p new_step tells whether this is the first solve of
+     * ForcingTerm). @p new_step tells whether this is the first solve of
      * a time step.
      */
     /**
@@ -139,20 +154,6 @@ namespace valvefsi
           const bool                                    new_step,
           const double                                  tolerance,
           const std::vector<LowRankTerm>               &low_rank = {});
-
-    /**
-     * The relative tolerance for Newton iteration @p iteration (0-based)
-     * with residual norms @p residual (current) and @p previous_residual:
-     * Relative tolerance, or with Adaptive tolerance the Eisenstat-Walker
-     * forcing term (choice 2, gamma = 0.9, alpha = 2; SIAM J. Sci. Comput.
-     * 17, 1996) safeguarded to [Relative tolerance, 0.1] and against
-     * oversolving below the Newton tolerance @p newton_tolerance.
-     */
-    double
-    forcing_term(const unsigned int iteration,
-                 const double       residual,
-                 const double       previous_residual,
-                 const double       newton_tolerance);
 
     /// Wall time spent in building preconditioners and in iterating.
     double setup_time = 0;
@@ -178,7 +179,6 @@ namespace valvefsi
     bool                                                        valid = false;
     unsigned int last_iterations                                      = 0;
     bool         last_failed                                          = false;
-    double       last_forcing                                         = 0;
     double       relative_tolerance = 1e-4; ///< of the current solve
   };
 } // namespace valvefsi

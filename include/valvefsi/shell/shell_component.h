@@ -92,8 +92,13 @@ namespace valvefsi
         const TimeStepInfo *step;        ///< dynamic steps; nullptr: static
       };
 
+      /// The Newton iteration (NewtonSolver) on the shell problem of
+      /// @p target from the current iterate u.
       SolveReport
       newton(const Target &target);
+
+      /// The shell problem as NewtonSolver sees it.
+      class NewtonAdapter;
 
       /// R = f_int - f_ext (+ inertia) at the iterate u; the tangent if
       /// @p with_tangent. Returns max(|f_ext|, |f_int|) for the tolerance.

@@ -12,8 +12,8 @@
 
 #include <valvefsi/core/component.h>
 #include <valvefsi/core/expression.h>
-#include <valvefsi/linear_algebra/linear_solver.h>
 #include <valvefsi/coupling/wall_boundary_data.h>
+#include <valvefsi/linear_algebra/linear_solver.h>
 #include <valvefsi/wall/solid_cell_assembler.h>
 #include <valvefsi/wall/wall_parameters.h>
 
@@ -127,6 +127,9 @@ namespace valvefsi
     SolveReport
     newton(const TimeStepInfo *step, const bool lifted);
 
+    /// The wall problem as NewtonSolver sees it.
+    class NewtonAdapter;
+
     const SceneContext<dim>          &context;
     const WallParameters             &params;
     const WallBoundaryData<dim>      &boundaries;
@@ -146,7 +149,7 @@ namespace valvefsi
     std::vector<dealii::types::global_dof_index> fixed_dofs;
 
     dealii::TrilinosWrappers::SparseMatrix matrix;
-    LinearSolver                      solver;
+    LinearSolver                           solver;
 
     // owned
     dealii::TrilinosWrappers::MPI::Vector x; ///< d_{n+1} iterate

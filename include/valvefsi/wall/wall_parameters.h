@@ -3,10 +3,10 @@
 
 #include <deal.II/base/parameter_handler.h>
 
-#include <valvefsi/core/input_file.h>
-#include <valvefsi/core/newton_parameters.h>
-#include <valvefsi/linear_algebra/linear_solver.h>
 #include <valvefsi/core/boundary_names.h>
+#include <valvefsi/core/input_file.h>
+#include <valvefsi/linear_algebra/linear_solver.h>
+#include <valvefsi/linear_algebra/newton_parameters.h>
 #include <valvefsi/wall/solid_material.h>
 
 #include <map>

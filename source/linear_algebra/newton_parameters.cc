@@ -1,7 +1,43 @@
-#include <valvefsi/core/newton_parameters.h>
+#include <deal.II/base/exceptions.h>
+
+#include <valvefsi/linear_algebra/newton_parameters.h>
+
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace valvefsi
 {
+  namespace
+  {
+    /**
+     * The enum value of the string @p value of the Selection entry
+     * @p entry: one of @p choices (the pattern already checked it; a
+     * choice missing here is a programming error reported as input error).
+     */
+    template <typename Enum>
+    Enum
+    translate(const std::string                               &entry,
+              const std::string                               &value,
+              const std::vector<std::pair<std::string, Enum>> &choices)
+    {
+      std::string known;
+      for (const auto &choice : choices)
+        {
+          if (choice.first == value)
+            return choice.second;
+          known += (known.empty() ? "'" : ", '") + choice.first + "'";
+        }
+      AssertThrow(false,
+                  dealii::ExcMessage("You specified '" + value + "' as " +
+                                     entry + ", but only " + known +
+                                     " are known."));
+      return choices.front().second;
+    }
+  } // namespace
+
+
+
   void
   NewtonParameters::declare_parameters(dealii::ParameterHandler &prm)
   {
@@ -73,9 +109,20 @@ namespace valvefsi
     line_search        = prm.get_bool("Line search");
     max_line_search    = prm.get_integer("Maximum line search steps");
     accept_unconverged = prm.get_bool("Accept unconverged steps");
-    jacobian_update    = prm.get("Jacobian update");
     reuse_factor       = prm.get_double("Jacobian reuse factor");
-    predictor          = prm.get("Predictor");
+
+    jacobian_update =
+      translate<JacobianUpdate>("Jacobian update",
+                                prm.get("Jacobian update"),
+                                {{"every iteration",
+                                  JacobianUpdate::every_iteration},
+                                 {"every step", JacobianUpdate::every_step},
+                                 {"adaptive", JacobianUpdate::adaptive}});
+    predictor =
+      translate<Predictor>("Predictor",
+                           prm.get("Predictor"),
+                           {{"constant velocity", Predictor::constant_velocity},
+                            {"constant rate", Predictor::constant_rate}});
     prm.leave_subsection();
   }
 } // namespace valvefsi
