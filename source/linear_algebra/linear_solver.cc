@@ -361,31 +361,15 @@ namespace valvefsi
 
 
 
-  double
-  LinearSolver::forcing_term(const unsigned int iteration,
-                             const double       residual,
-                             const double       previous_residual,
-                             const double       newton_tolerance)
+  NewtonProblem::LinearSolve
+  LinearSolver::Result::newton_outcome() const
   {
-    const double eta_min = params.relative_tolerance;
-    const double eta_max = 0.1;
-    if (!params.adaptive_tolerance)
-      return eta_min;
-    double eta = params.initial_tolerance;
-    if (iteration > 0 && previous_residual > 0)
-      {
-        const double ratio     = residual / previous_residual;
-        eta                    = 0.9 * ratio * ratio;
-        const double safeguard = 0.9 * last_forcing * last_forcing;
-        if (safeguard > 0.1)
-          eta = std::max(eta, safeguard);
-      }
-    eta = std::min(std::max(eta, eta_min), eta_max);
-    // no oversolving: a reduction to half the Newton tolerance suffices
-    if (residual > 0)
-      eta = std::max(eta, std::min(eta_max, 0.5 * newton_tolerance / residual));
-    last_forcing = eta;
-    return eta;
+    NewtonProblem::LinearSolve outcome;
+    outcome.iterations = iterations;
+    outcome.converged  = converged;
+    if (rebuilt)
+      outcome.note = " (new preconditioner)";
+    return outcome;
   }
 
 

@@ -239,8 +239,13 @@ namespace valvefsi
     double
     assemble_residual(const TimeStepInfo *step, const bool with_matrix);
 
+    /// The Newton iteration (NewtonSolver) on the fluid problem of @p step
+    /// (nullptr: steady) from the current iterate.
     SolveReport
     newton(const TimeStepInfo *step);
+
+    /// The fluid problem as NewtonSolver sees it.
+    class NewtonAdapter;
 
     void
     update_state(const TimeStepInfo *step);
