@@ -1,6 +1,6 @@
-#include <valvefsi/geometry/mesh_generator_registry.h>
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/fluid/fluid_component.h>
+#include <valvefsi/geometry/mesh_generator_registry.h>
 
 namespace valvefsi
 {
@@ -21,9 +21,7 @@ namespace valvefsi
     LinearSolverParameters::declare_parameters(prm);
     FluidFunctionalParameters::declare_parameters(prm, dim);
     prm.enter_subsection("Boundary conditions");
-    for (const auto &name :
-         names_to_declare(input.lookup("Geometry/Boundary names", ""),
-                          input.lookup("Geometry/Generator", "")))
+    for (const auto &name : names_to_declare(input))
       {
         prm.enter_subsection(name);
         declare_boundary_condition_parameters<dim>(prm);

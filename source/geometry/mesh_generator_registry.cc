@@ -40,7 +40,7 @@ namespace valvefsi
   {
     std::string out;
     for (const auto &e : entries)
-      out += (out.empty() ? "'" : " '") + e.first + "' (" +
+      out += (out.empty() ? "'" : "; '") + e.first + "' (" +
              e.second.description + ")";
     return out;
   }
@@ -95,4 +95,10 @@ namespace valvefsi
 
 
 
+  std::vector<std::string>
+  names_to_declare(const InputFile &input)
+  {
+    return names_to_declare(input.lookup("Geometry/Boundary names", ""),
+                            input.lookup("Geometry/Generator", ""));
+  }
 } // namespace valvefsi

@@ -165,11 +165,7 @@ namespace valvefsi
                       "Relative tolerance of the CG solver of the elastic "
                       "problem.");
     BoundaryDisplacementParameters::declare_boundary_subsections(
-      prm,
-      names_to_declare(input.lookup("Geometry/Boundary names", ""),
-                       input.lookup("Geometry/Generator", "")),
-      boundary_choices(),
-      dim);
+      prm, names_to_declare(input), boundary_choices(), dim);
     prm.leave_subsection();
   }
 

@@ -151,11 +151,7 @@ namespace valvefsi
     LinearSolverParameters::declare_parameters(prm, "direct");
 
     BoundaryDisplacementParameters::declare_boundary_subsections(
-      prm,
-      names_to_declare(input.lookup("Geometry/Boundary names", ""),
-                       input.lookup("Geometry/Generator", "")),
-      boundary_choices(),
-      dim);
+      prm, names_to_declare(input), boundary_choices(), dim);
     prm.leave_subsection();
   }
 

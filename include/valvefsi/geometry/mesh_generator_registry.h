@@ -3,6 +3,8 @@
 
 #include <deal.II/distributed/tria.h>
 
+#include <valvefsi/core/input_file.h>
+
 #include <functional>
 #include <map>
 #include <string>
@@ -92,6 +94,11 @@ namespace valvefsi
    */
   std::vector<std::string>
   names_to_declare(const std::string &names, const std::string &generator);
+
+  /// names_to_declare() of the scene's Geometry/Boundary names and
+  /// Geometry/Generator as given in @p input (before the parameters exist).
+  std::vector<std::string>
+  names_to_declare(const InputFile &input);
 } // namespace valvefsi
 
 #endif
