@@ -168,8 +168,8 @@ namespace valvefsi
     initial_velocity_rate = prm.get("Velocity time derivative");
     prm.leave_subsection();
     prm.enter_subsection("Pressure constraint");
-    pressure_constraint = prm.get("Type");
-    pressure_point      = prm.get("Point");
+    pressure_pin   = prm.get("Type") == "point";
+    pressure_point = prm.get("Point");
     prm.leave_subsection();
     stabilization.parse_parameters(prm, degree);
     newton.parse_parameters(prm);

@@ -10,8 +10,8 @@
 #include <valvefsi/coupling/dof_map.h>
 #include <valvefsi/coupling/wall_dof_classification.h>
 #include <valvefsi/fluid/fluid_solver.h>
-#include <valvefsi/linear_algebra/trilinos_setup.h>
 #include <valvefsi/linear_algebra/newton_solver.h>
+#include <valvefsi/linear_algebra/trilinos_setup.h>
 
 #include <cmath>
 
@@ -49,7 +49,7 @@ namespace valvefsi
     distribute_dofs();
     if (wall != nullptr)
       classify_wall_dofs();
-    has_pin = params.pressure_constraint == "point";
+    has_pin = params.pressure_pin;
     if (has_pin)
       pinned_dof = find_pressure_pin();
     make_zero_constraints();

@@ -176,7 +176,8 @@ namespace valvefsi
                                          const BoundaryNames      &names)
   {
     prm.enter_subsection("Mesh motion");
-    method                      = prm.get("Method");
+    method =
+      prm.get("Method") == "prescribed" ? Method::prescribed : Method::elastic;
     displacement                = prm.get("Displacement");
     degree                      = prm.get_integer("Degree");
     elastic.stiffening_exponent = prm.get_double("Stiffening exponent");
@@ -190,7 +191,7 @@ namespace valvefsi
       elastic.incremental || prm.get("Stiffening Jacobian") == "current";
     elastic.tolerance      = prm.get_double("Solver tolerance");
     minimum_jacobian_ratio = prm.get_double("Minimum Jacobian ratio");
-    velocity_level         = prm.get("Mesh velocity level");
+    velocity_at_alpha_m    = prm.get("Mesh velocity level") == "alpha_m";
     boundaries = BoundaryDisplacementParameters::parse_boundary_subsections(
       prm, names, boundary_choices());
     prm.leave_subsection();
@@ -291,7 +292,7 @@ namespace valvefsi
   {
     params.parse_parameters(prm, context.boundary_names);
     const std::string section = "Mesh motion";
-    if (params.method == "prescribed")
+    if (params.method == MeshMotionParameters::Method::prescribed)
       prescribed = std::make_unique<Expression<dim>>(
         params.displacement, dim, context.constants, section, "Displacement");
     else
@@ -535,9 +536,8 @@ namespace valvefsi
     else
       {
         const double af = step->scheme.alpha_f;
-        const double av = params.velocity_level == "alpha_m" ?
-                            step->scheme.alpha_m :
-                            step->scheme.alpha_f;
+        const double av = params.velocity_at_alpha_m ? step->scheme.alpha_m :
+                                                       step->scheme.alpha_f;
         work.equ(1.0 - af, d_old);
         work.add(af, d_new);
         d_step = work;

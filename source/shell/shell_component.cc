@@ -77,10 +77,11 @@ namespace valvefsi
       std::vector<NurbsPatch> patches;
       try
         {
-          if (params.source == "generator")
+          using Source = ShellParameters::Source;
+          if (params.source == Source::generator)
             patches.push_back(
               generators::create(params.generator, params.arguments));
-          else if (params.source == "patch file")
+          else if (params.source == Source::patch_file)
             patches = read_patch_file(
               resolve_path(params.file, context.input_directory));
           else
@@ -102,9 +103,10 @@ namespace valvefsi
         }
       catch (const std::invalid_argument &e)
         {
-          throw InputError(params.source == "generator" ? "Shell/Geometry" :
-                                                          "Shell/Geometry",
-                           params.source == "generator" ? "Arguments" : "File",
+          throw InputError("Shell/Geometry",
+                           params.source == ShellParameters::Source::generator ?
+                             "Arguments" :
+                             "File",
                            e.what());
         }
       for (unsigned int k = 0; k < patches.size(); ++k)

@@ -344,7 +344,10 @@ namespace valvefsi
       prm.enter_subsection("Shell");
       {
         prm.enter_subsection("Geometry");
-        source    = prm.get("Source");
+        const std::string source_name = prm.get("Source");
+        source    = source_name == "patch file"  ? Source::patch_file :
+                    source_name == "smesh files" ? Source::smesh_files :
+                                                   Source::generator;
         generator = prm.get("Generator");
         arguments = prm.get("Arguments");
         file      = prm.get("File");
@@ -360,10 +363,10 @@ namespace valvefsi
         smooth_joints     = prm.get("Patch joints") == "smooth";
         extra_quadrature  = prm.get_integer("Extra quadrature points");
         patch_output_file = prm.get("Write patches");
-        check_input(source == "generator" || !file.empty(),
+        check_input(source == Source::generator || !file.empty(),
                     "Shell/Geometry",
                     "File",
-                    "a file is needed for Source = " + source + ".");
+                    "a file is needed for Source = " + source_name + ".");
         prm.leave_subsection();
 
         prm.enter_subsection("Material");

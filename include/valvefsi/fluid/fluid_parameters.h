@@ -28,7 +28,8 @@ namespace valvefsi
     std::string initial_pressure;
     std::string initial_velocity_rate;
 
-    std::string             pressure_constraint = "none";
+    /// Pressure constraint/Type: none, or p = 0 at the node nearest a point
+    bool                    pressure_pin = false;
     std::string             pressure_point;
     StabilizationParameters stabilization;
     NewtonParameters        newton;

@@ -24,11 +24,19 @@ namespace valvefsi
    */
   struct MeshMotionParameters
   {
-    std::string           method = "elastic";         ///< elastic | prescribed
-    std::string           displacement;               ///< prescribed: d(x, t)
-    unsigned int          degree                 = 0; ///< 0: Fluid/Degree
-    double                minimum_jacobian_ratio = 0.05;
-    std::string           velocity_level         = "alpha_m";
+    /// Method: a fictitious elastic problem, or a prescribed field d(x, t)
+    enum class Method
+    {
+      elastic,
+      prescribed
+    };
+    Method       method = Method::elastic;
+    std::string  displacement;               ///< prescribed: d(x, t)
+    unsigned int degree                 = 0; ///< 0: Fluid/Degree
+    double       minimum_jacobian_ratio = 0.05;
+    /// Mesh velocity level: the fluid residual's mesh velocity at t_{n+alpha_m}
+    /// (true) or t_{n+alpha_f} (false)
+    bool                  velocity_at_alpha_m = true;
     ElasticMeshParameters elastic;
 
     /// Boundary conditions/<name>, by name

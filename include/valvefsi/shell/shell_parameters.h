@@ -23,7 +23,14 @@ namespace valvefsi
     struct ShellParameters
     {
       // Geometry
-      std::string                 source    = "generator";
+      /// Geometry/Source
+      enum class Source
+      {
+        generator,
+        patch_file,
+        smesh_files
+      };
+      Source                      source    = Source::generator;
       std::string                 generator = "plate";
       std::string                 arguments = "1, 1";
       std::string                 file;
