@@ -4,10 +4,10 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
+#include <valvefsi/app/simulation.h>
 #include <valvefsi/core/command_line.h>
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/core/input_file.h>
-#include <valvefsi/app/simulation.h>
 
 #include <iostream>
 

@@ -1,7 +1,7 @@
 #include <deal.II/base/utilities.h>
 
-#include <valvefsi/core/input_error.h>
 #include <valvefsi/core/boundary_names.h>
+#include <valvefsi/core/input_error.h>
 
 namespace valvefsi
 {

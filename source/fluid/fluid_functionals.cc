@@ -231,9 +231,6 @@ namespace valvefsi
 
 
 
-
-
-
   template <int dim>
   std::vector<std::string>
   FluidFunctionals<dim>::parse_boundary_list(const std::string &list,

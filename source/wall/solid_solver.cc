@@ -3,8 +3,8 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/vector_tools.h>
 
-#include <valvefsi/linear_algebra/trilinos_setup.h>
 #include <valvefsi/linear_algebra/newton_solver.h>
+#include <valvefsi/linear_algebra/trilinos_setup.h>
 #include <valvefsi/wall/solid_solver.h>
 
 #include <cmath>

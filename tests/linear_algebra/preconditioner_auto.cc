@@ -59,8 +59,7 @@ main()
     {
       const P p =
         parse("gmres", "set Preconditioner = " + name + "\n", /*steady*/ true);
-      check("explicit '" + name + "' kept",
-            P::name(p.preconditioner) == name);
+      check("explicit '" + name + "' kept", P::name(p.preconditioner) == name);
     }
   check("resolve() never returns auto",
         P::resolve(P::Preconditioner::automatic, true) !=

@@ -6,11 +6,11 @@
 
 #include <valvefsi/core/component.h>
 #include <valvefsi/fluid/boundary_condition.h>
-#include <valvefsi/linear_algebra/linear_solver.h>
+#include <valvefsi/fluid/fluid_functionals.h>
 #include <valvefsi/fluid/fluid_parameters.h>
 #include <valvefsi/fluid/fluid_solver.h>
+#include <valvefsi/linear_algebra/linear_solver.h>
 #include <valvefsi/postprocess/field_output.h>
-#include <valvefsi/fluid/fluid_functionals.h>
 
 #include <map>
 #include <memory>
