@@ -43,9 +43,12 @@ namespace valvefsi
       {
         ++outcome.passes;
         // One pass: each block solves with the others' latest iterates.
+        exchange(Block::flow, step);
         if (!solve(Block::flow, step, pass, outcome) ||
-            !solve(Block::mesh_motion, step, pass, outcome) ||
-            !solve(Block::structure, step, pass, outcome))
+            !solve(Block::mesh_motion, step, pass, outcome))
+          break;
+        exchange(Block::structure, step);
+        if (!solve(Block::structure, step, pass, outcome))
           break;
         if (settings.max_passes == 1)
           break;
@@ -57,7 +60,12 @@ namespace valvefsi
         pout << "    coupling pass " << pass
              << ": max |R_c| / |R_c(predictor)| = " << std::scientific
              << std::setprecision(3) << outcome.coupled_residual
-             << std::defaultfloat << std::endl;
+             << std::defaultfloat;
+        // the couplings' own measures of the pass (the immersed
+        // coupling's kinematic constraint violation)
+        for (auto *c : blocks[static_cast<unsigned int>(Block::coupling)])
+          pout << "  " << c->step_summary();
+        pout << std::endl;
         if (!std::isfinite(outcome.coupled_residual))
           {
             outcome.ok             = false;
@@ -68,7 +76,20 @@ namespace valvefsi
             outcome.coupled_residual <= settings.tolerance)
           break;
       }
+    if (outcome.ok)
+      for (auto *c : all)
+        c->finish_passes(step);
     return outcome;
+  }
+
+
+
+  template <int dim>
+  void
+  BlockIteration<dim>::exchange(const Block next, const TimeStepInfo &step)
+  {
+    for (auto *c : all)
+      c->exchange(next, step);
   }
 
 

@@ -69,6 +69,42 @@ namespace valvefsi
 
 
   template <int dim>
+  dealii::Tensor<1, dim>
+  FluidAssembler<dim>::cell_terms_force(const Fields  &fields,
+                                        const Options &options) const
+  {
+    dealii::Tensor<1, dim> force;
+    if (cell_terms.empty())
+      return force;
+    ScratchData scratch(*this, fields, options);
+    update_local_indices(*fields.state);
+    const unsigned int n_s = fe_scalar.n_dofs_per_cell();
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned() ||
+            (wall != nullptr && wall->is_wall_cell(cell->material_id())))
+          continue;
+        bool acts = false;
+        for (const auto *term : cell_terms)
+          acts = acts || term->acts_on(cell);
+        if (!acts)
+          continue;
+        gather_cell(cell, false, scratch);
+        std::fill(scratch.Rv.begin(), scratch.Rv.end(), 0.0);
+        scratch.fe_values.reinit(
+          static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
+            cell));
+        add_extra_cell_terms(cell, options, false, scratch);
+        for (unsigned int c = 0; c < dim; ++c)
+          for (unsigned int a = 0; a < n_s; ++a)
+            force[c] += scratch.Rv[c * n_s + a];
+      }
+    return force;
+  }
+
+
+
+  template <int dim>
   const dealii::Quadrature<dim> &
   FluidAssembler<dim>::quadrature() const
   {
@@ -131,6 +167,8 @@ namespace valvefsi
     double                                 cf; ///< d u_{n+alpha_f}/d u_{n+1}
     bool                                   has_force;
     bool                                   has_scaling;
+    /// the extra cell terms' factor on tau_M on the current cell
+    double cell_scaling = 1;
 
     /// the ghosted vectors' local arrays (one layout for all)
     const double *state_data = nullptr;
@@ -323,6 +361,9 @@ namespace valvefsi
             scratch.fe_values.reinit(
               static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
                 cell));
+            scratch.cell_scaling = 1;
+            for (const auto *term : cell_terms)
+              scratch.cell_scaling *= term->tau_m_scaling(cell);
             assemble_vms_cell(with_matrix, scratch);
             add_extra_cell_terms(cell, options, with_matrix, scratch);
           }
@@ -452,8 +493,9 @@ namespace valvefsi
         for (unsigned int i = 0; i < dim; ++i)
           v.f[i] = s.force_values[i];
       }
-    v.s =
-      s.has_scaling ? scaling->function().value(fv.quadrature_point(q)) : 1.0;
+    v.s = s.cell_scaling *
+          (s.has_scaling ? scaling->function().value(fv.quadrature_point(q)) :
+                           1.0);
     v.G = element_metric<dim>(fv.inverse_jacobian(q));
   }
 

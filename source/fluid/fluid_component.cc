@@ -98,6 +98,8 @@ namespace valvefsi
           kinematics = k;
         if (auto *w = dynamic_cast<const ConformingWall<dim> *>(c))
           wall = w;
+        if (auto *t = dynamic_cast<const FluidCellTerms<dim> *>(c))
+          cell_terms.push_back(t);
       }
   }
 
@@ -133,6 +135,8 @@ namespace valvefsi
     {
       dealii::TimerOutput::Scope scope(context.timer, "fluid: setup");
       solver->setup();
+      for (const auto *t : cell_terms)
+        solver->add_cell_terms(t);
       functional_evaluator->setup(*solver);
     }
     output = std::make_unique<FieldOutput<dim>>(context.output_directory,
@@ -307,6 +311,53 @@ namespace valvefsi
   FluidComponent<dim>::geometry_degree() const
   {
     return params.degree;
+  }
+
+
+
+  template <int dim>
+  const dealii::DoFHandler<dim> &
+  FluidComponent<dim>::immersed_dof_handler() const
+  {
+    return solver->dof_handler();
+  }
+
+
+
+  template <int dim>
+  const dealii::Mapping<dim> &
+  FluidComponent<dim>::immersed_mapping() const
+  {
+    return solver->step_mapping();
+  }
+
+
+
+  template <int dim>
+  unsigned long
+  FluidComponent<dim>::immersed_geometry_version() const
+  {
+    return solver->geometry_version();
+  }
+
+
+
+  template <int dim>
+  const dealii::TrilinosWrappers::MPI::Vector &
+  FluidComponent<dim>::immersed_state(
+    const typename ImmersedFluid<dim>::Level level) const
+  {
+    return level == ImmersedFluid<dim>::Level::old ? solver->old_state() :
+                                                     solver->state();
+  }
+
+
+
+  template <int dim>
+  dealii::Tensor<1, dim>
+  FluidComponent<dim>::immersed_force() const
+  {
+    return solver->cell_terms_force();
   }
 
 

@@ -249,6 +249,7 @@ namespace valvefsi
                             &rate_ghosted,
                             &output_state,
                             &output_rate,
+                            &output_old,
                             &wall_d_step,
                             &wall_d_current},
                            owned,
@@ -478,6 +479,7 @@ namespace valvefsi
     old_pressure  = iterate;
     new_rate      = old_rate;
     output_state  = iterate;
+    output_old    = iterate;
     output_rate   = old_rate;
     current_time  = t0;
     accepted_time = t0;
@@ -881,6 +883,7 @@ namespace valvefsi
     old_solution  = iterate;
     old_rate      = new_rate;
     old_pressure  = new_state; // u_{n+1}, p_{n+1} from update_state()
+    output_old    = old_pressure;
     accepted_time = current_time;
     if (wall != nullptr)
       wall_d_old = wall_d_new;
@@ -1009,6 +1012,42 @@ namespace valvefsi
   FluidSolver<dim>::mapping() const
   {
     return *geometry.current;
+  }
+
+  template <int dim>
+  const dealii::Mapping<dim> &
+  FluidSolver<dim>::step_mapping() const
+  {
+    return *geometry.step;
+  }
+
+  template <int dim>
+  const dealii::TrilinosWrappers::MPI::Vector &
+  FluidSolver<dim>::old_state() const
+  {
+    return output_old;
+  }
+
+  template <int dim>
+  void
+  FluidSolver<dim>::add_cell_terms(const FluidCellTerms<dim> *term)
+  {
+    Assert(fluid_assembler, dealii::ExcInternalError());
+    fluid_assembler->add_cell_terms(term);
+  }
+
+  template <int dim>
+  dealii::Tensor<1, dim>
+  FluidSolver<dim>::cell_terms_force() const
+  {
+    typename FluidAssembler<dim>::Fields  fields;
+    typename FluidAssembler<dim>::Options options;
+    fields.state    = &state_ghosted;
+    options.mapping = geometry.step;
+    auto force      = fluid_assembler->cell_terms_force(fields, options);
+    for (unsigned int d = 0; d < dim; ++d)
+      force[d] = dealii::Utilities::MPI::sum(force[d], context.mpi_communicator);
+    return force;
   }
 
   template <int dim>

@@ -380,6 +380,7 @@ namespace valvefsi
       const double t = step ? step->t_alpha_f() : target.time;
       loads->assemble(
         t, target.load_factor, u_eval, params.linear, f_ext, K, af);
+      assemble_immersed_load(K);
       const double scale = std::max(f_int.l2_norm(), f_ext.l2_norm());
       residual           = f_int;
       residual -= f_ext;
@@ -610,10 +611,13 @@ namespace valvefsi
 
     template <int dim>
     SolveReport
-    ShellComponent<dim>::predict(const TimeStepInfo &)
+    ShellComponent<dim>::predict(const TimeStepInfo &step)
     {
       // the iterate starts from the last state (constant displacement)
-      u = u_old;
+      u                 = u_old;
+      coupling_step     = step;
+      has_coupling_step = true;
+      ++version;
       return SolveReport();
     }
 
@@ -623,6 +627,7 @@ namespace valvefsi
     SolveReport
     ShellComponent<dim>::solve_step(const TimeStepInfo &step)
     {
+      ++version; // (the iterate moves)
       if (params.dynamic)
         {
           const Target target{step.t_new, 1.0, &step};
@@ -674,6 +679,204 @@ namespace valvefsi
 
 
     template <int dim>
+    double
+    ShellComponent<dim>::immersed_kinematics(
+      dealii::Vector<double> &u_eval,
+      dealii::Vector<double> &v_eval,
+      dealii::Vector<double> &v_new) const
+    {
+      if (!has_coupling_step)
+        {
+          // before the first step: the initial state
+          u_eval = u;
+          v_eval = v;
+          v_new  = v;
+          return 0;
+        }
+      const TimeStepInfo &step = coupling_step;
+      const auto         &s    = step.scheme;
+      const double        dt   = step.dt;
+      const unsigned int  n    = u.size();
+      u_eval.reinit(n);
+      v_eval.reinit(n);
+      v_new.reinit(n);
+      if (!params.dynamic)
+        {
+          // statics: the velocity of the step's displacement increment
+          u_eval = u;
+          for (unsigned int i = 0; i < n; ++i)
+            v_eval[i] = v_new[i] = (u[i] - u_old[i]) / dt;
+          return 1.0 / dt;
+        }
+      const double af = s.alpha_f;
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const double a1 = (u[i] - u_old[i] - dt * v_old[i]) /
+                              (s.beta * dt * dt) -
+                            (0.5 / s.beta - 1) * a_old[i];
+          v_new[i]  = v_old[i] + dt * ((1 - s.gamma) * a_old[i] + s.gamma * a1);
+          v_eval[i] = v_old[i] + af * (v_new[i] - v_old[i]);
+          u_eval[i] = u_old[i] + af * (u[i] - u_old[i]);
+        }
+      return af * s.gamma / (s.beta * dt);
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    ShellComponent<dim>::n_immersed_points() const
+    {
+      return shell_model.n_quadrature_points();
+    }
+
+
+
+    template <int dim>
+    void
+    ShellComponent<dim>::immersed_points(Points &points) const
+    {
+      dealii::Vector<double> u_eval, v_eval, v_new;
+      immersed_kinematics(u_eval, v_eval, v_new);
+      const unsigned int n = n_immersed_points();
+      points.position.resize(n);
+      points.normal.resize(n);
+      points.weight.resize(n);
+      points.velocity.resize(n);
+      points.new_velocity.resize(n);
+      unsigned int i = 0;
+      for (const auto &e : shell_model.elements())
+        for (const auto &p : e.points)
+          {
+            const auto           q = shell_model.current_q(e, p, u_eval);
+            dealii::Tensor<1, 3> xu, xv;
+            for (unsigned int c = 0; c < 3; ++c)
+              {
+                xu[c] = q[c];
+                xv[c] = q[3 + c];
+              }
+            const dealii::Tensor<1, 3> normal = dealii::cross_product_3d(xu, xv);
+            const double               jac    = normal.norm();
+            points.position[i] = shell_model.current_point(e, p, u_eval);
+            points.normal[i]   = normal / jac;
+            points.weight[i]   = p.weight * jac;
+            dealii::Tensor<1, 3> v, vn;
+            for (unsigned int a = 0; a < e.nodes.size(); ++a)
+              for (unsigned int c = 0; c < 3; ++c)
+                {
+                  v[c] += p.d[a][0] * v_eval[3 * e.nodes[a] + c];
+                  vn[c] += p.d[a][0] * v_new[3 * e.nodes[a] + c];
+                }
+            points.velocity[i]     = v;
+            points.new_velocity[i] = vn;
+            ++i;
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    ShellComponent<dim>::set_immersed_load(const Load &load)
+    {
+      Assert(load.force.size() == n_immersed_points() &&
+               load.stiffness.size() == n_immersed_points(),
+             dealii::ExcInternalError());
+      immersed_load = load;
+    }
+
+
+
+    template <int dim>
+    void
+    ShellComponent<dim>::assemble_immersed_load(
+      dealii::SparseMatrix<double> *K)
+    {
+      if (immersed_load.force.empty())
+        return;
+      dealii::Vector<double> u_eval, v_eval, v_new;
+      const double           cv = immersed_kinematics(u_eval, v_eval, v_new);
+      unsigned int           i  = 0;
+      for (const auto &e : shell_model.elements())
+        for (const auto &p : e.points)
+          {
+            const auto          &k = immersed_load.stiffness[i];
+            dealii::Tensor<1, 3> v;
+            for (unsigned int a = 0; a < e.nodes.size(); ++a)
+              for (unsigned int c = 0; c < 3; ++c)
+                v[c] += p.d[a][0] * v_eval[3 * e.nodes[a] + c];
+            // f = force - stiffness v(u): into f_ext; -df/du into K
+            const dealii::Tensor<1, 3> f = immersed_load.force[i] - k * v;
+            for (unsigned int a = 0; a < e.nodes.size(); ++a)
+              {
+                const double Na = p.d[a][0];
+                for (unsigned int c = 0; c < 3; ++c)
+                  f_ext[3 * e.nodes[a] + c] += Na * f[c];
+                if (K != nullptr)
+                  for (unsigned int b = 0; b < e.nodes.size(); ++b)
+                    {
+                      const double NN = Na * p.d[b][0] * cv;
+                      for (unsigned int c = 0; c < 3; ++c)
+                        for (unsigned int d = 0; d < 3; ++d)
+                          if (k[c][d] != 0)
+                            K->add(3 * e.nodes[a] + c,
+                                   3 * e.nodes[b] + d,
+                                   NN * k[c][d]);
+                    }
+              }
+            ++i;
+          }
+    }
+
+
+
+    template <int dim>
+    dealii::Tensor<1, 3>
+    ShellComponent<dim>::immersed_force() const
+    {
+      dealii::Tensor<1, 3> total;
+      if (immersed_load.force.empty())
+        return total;
+      dealii::Vector<double> u_eval, v_eval, v_new;
+      immersed_kinematics(u_eval, v_eval, v_new);
+      unsigned int i = 0;
+      for (const auto &e : shell_model.elements())
+        for (const auto &p : e.points)
+          {
+            dealii::Tensor<1, 3> v;
+            for (unsigned int a = 0; a < e.nodes.size(); ++a)
+              for (unsigned int c = 0; c < 3; ++c)
+                v[c] += p.d[a][0] * v_eval[3 * e.nodes[a] + c];
+            total += immersed_load.force[i] - immersed_load.stiffness[i] * v;
+            ++i;
+          }
+      return total;
+    }
+
+
+
+    template <int dim>
+    double
+    ShellComponent<dim>::coupling_residual(const TimeStepInfo &step)
+    {
+      if (immersed_load.force.empty())
+        return -1;
+      // the residual of the free DoFs at the iterate with the coupling's
+      // latest load (assemble() only refreshes caches derived from u)
+      const Target target = params.dynamic ? Target{step.t_new, 1.0, &step} :
+                                             Target{step.t_new, 1.0, nullptr};
+      assemble(target, false);
+      dealii::Vector<double> rhs(residual);
+      structure.condense(rhs);
+      for (unsigned int i = 0; i < rhs.size(); ++i)
+        if (constraints->is_constrained(i))
+          rhs[i] = 0;
+      return rhs.l2_norm();
+    }
+
+
+
+    template <int dim>
     void
     ShellComponent<dim>::accept_step(const TimeStepInfo &)
     {
@@ -691,6 +894,7 @@ namespace valvefsi
     void
     ShellComponent<dim>::reject_step()
     {
+      ++version;
       u = u_old;
       v = v_old;
       a = a_old;

@@ -19,13 +19,17 @@ namespace valvefsi
    *   predict:  mesh motion, flow, structure    (a mesh moved by data is
    *                                              at t_{n+1} first)
    *   pass k = 1, 2, ... (Scene/Coupling/Iterations):
+   *     exchange to flow  the couplings hand the fluid the shells' points
    *     solve flow        fluid with a conforming wall (one velocity field)
    *     solve mesh motion the mesh follows the wall
+   *     exchange to structure  the couplings hand the shells the fluid's
+   *                       velocity (the immersed load)
    *     solve structure   the shells
    *     follow geometry   every component takes up the pass's geometry
    *     residuals         each component's coupled residual divided by its
    *                       own predictor residual; converged when the
    *                       largest is below Scene/Coupling/Tolerance
+   *   finish passes:    the couplings update their multipliers
    *
    * With one pass there are no coupled residuals (the step is the blocks'
    * solves). Accepting or rejecting the step is the caller's action. A
@@ -85,13 +89,17 @@ namespace valvefsi
     void
     follow_geometry(const TimeStepInfo &step);
 
+    /// Every component's exchange() towards block @p next.
+    void
+    exchange(const Block next, const TimeStepInfo &step);
+
     /// max over components of |R_c| / |R_c(predictor)|.
     double
     coupled_residual(const TimeStepInfo &step);
 
     std::vector<Component<dim> *> all;
     /// the components of each block, indexed by Block
-    std::array<std::vector<Component<dim> *>, 3> blocks;
+    std::array<std::vector<Component<dim> *>, 4> blocks;
     Settings                                     settings;
     /// each component's initial residual of the current step
     std::map<const Component<dim> *, double> reference;

@@ -71,13 +71,17 @@ namespace valvefsi
    *   conforming wall, it solves after the flow block in every pass;
    * - flow: the fluid with a conforming wall (one velocity field), or a
    *   wall alone;
-   * - structure: the shells.
+   * - structure: the shells;
+   * - coupling: components that solve nothing themselves but pass data
+   *   between the blocks (the immersed coupling of shells and fluid); they
+   *   act in exchange(), follow_geometry() and finish_passes().
    */
   enum class Block
   {
     mesh_motion,
     flow,
-    structure
+    structure,
+    coupling
   };
 
   /**
@@ -113,6 +117,31 @@ namespace valvefsi
      */
     virtual void
     follow_geometry(const TimeStepInfo &step)
+    {
+      (void)step;
+    }
+
+    /**
+     * Block iteration: hand the latest iterates of the other blocks to
+     * block @p next, which solves next in the pass (the immersed coupling
+     * gives the fluid the shell's points before the flow block and the
+     * shell the fluid's velocity before the structure block). The default
+     * passes nothing.
+     */
+    virtual void
+    exchange(const Block next, const TimeStepInfo &step)
+    {
+      (void)next;
+      (void)step;
+    }
+
+    /**
+     * Block iteration: after the last pass of a step that succeeded, before
+     * the step is accepted (the immersed coupling's multiplier update; the
+     * result takes effect in accept_step()). The default does nothing.
+     */
+    virtual void
+    finish_passes(const TimeStepInfo &step)
     {
       (void)step;
     }

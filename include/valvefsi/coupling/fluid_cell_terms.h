@@ -79,6 +79,20 @@ namespace valvefsi
               &cell) const = 0;
 
     /**
+     * The factor s > 0 on tau_M on @p cell (Hsu et al. 2015, Eq. (15):
+     * 1/sqrt(s_shell) in a band around an immersed shell); the assembler multiplies
+     * the factors of all terms with the Fluid/Stabilization/Scaling
+     * expression. Asked for every locally owned fluid cell.
+     */
+    virtual double
+    tau_m_scaling(const typename dealii::Triangulation<dim>::active_cell_iterator
+                    &cell) const
+    {
+      (void)cell;
+      return 1.0;
+    }
+
+    /**
      * Add the term's contributions on @p cell to @p R and, with
      * @p with_matrix, to @p K (block storage above; both already hold the
      * other terms of the cell: add, never overwrite).

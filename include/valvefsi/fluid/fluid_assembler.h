@@ -169,6 +169,15 @@ namespace valvefsi
     void
     clear_cell_terms();
 
+    /**
+     * The sum of the extra cell terms' residual contributions in each
+     * velocity component over the locally owned cells (no constraints, no
+     * other terms): on this rank's cells, the total force the fluid's
+     * residual receives from the terms (sum it over the ranks).
+     */
+    dealii::Tensor<1, dim>
+    cell_terms_force(const Fields &fields, const Options &options) const;
+
   private:
     /// Everything assemble() reuses from cell to cell (defined in the .cc).
     struct ScratchData;

@@ -5,6 +5,8 @@
 #include <deal.II/fe/mapping_q_cache.h>
 
 #include <valvefsi/core/component.h>
+#include <valvefsi/coupling/fluid_cell_terms.h>
+#include <valvefsi/coupling/immersed_fluid.h>
 #include <valvefsi/fluid/boundary_condition.h>
 #include <valvefsi/fluid/fluid_functionals.h>
 #include <valvefsi/fluid/fluid_parameters.h>
@@ -26,7 +28,8 @@ namespace valvefsi
   template <int dim>
   class FluidComponent : public Component<dim>,
                          public WallKinematics<dim>,
-                         public MovingMeshUser
+                         public MovingMeshUser,
+                         public ImmersedFluid<dim>
   {
   public:
     explicit FluidComponent(const SceneContext<dim> &context);
@@ -101,6 +104,23 @@ namespace valvefsi
     const dealii::Mapping<dim> &
     wall_reference_mapping() const override;
 
+    // ImmersedFluid (immersed coupling)
+    const dealii::DoFHandler<dim> &
+    immersed_dof_handler() const override;
+
+    const dealii::Mapping<dim> &
+    immersed_mapping() const override;
+
+    unsigned long
+    immersed_geometry_version() const override;
+
+    const dealii::TrilinosWrappers::MPI::Vector &
+    immersed_state(
+      const typename ImmersedFluid<dim>::Level level) const override;
+
+    dealii::Tensor<1, dim>
+    immersed_force() const override;
+
   private:
     const SceneContext<dim>  &context;
     FluidParameters           params;
@@ -113,6 +133,8 @@ namespace valvefsi
     std::unique_ptr<dealii::MappingQCache<dim>> mapping; ///< fixed mesh
     const MeshKinematics<dim>                  *kinematics = nullptr;
     const ConformingWall<dim>                  *wall       = nullptr;
+    /// extra cell terms found in connect() (the immersed coupling)
+    std::vector<const FluidCellTerms<dim> *> cell_terms;
     FluidGeometry<dim>                          geometry;
     std::vector<std::string>                    condition_names;
     std::unique_ptr<FluidSolver<dim>>           solver;

@@ -106,6 +106,24 @@ namespace valvefsi
     const dealii::TrilinosWrappers::MPI::Vector &
     state() const;
 
+    /// u_n and p_n of the last accepted step (ghosted).
+    const dealii::TrilinosWrappers::MPI::Vector &
+    old_state() const;
+
+    /// The configuration of the step's residual (t_{n+alpha_f}).
+    const dealii::Mapping<dim> &
+    step_mapping() const;
+
+    /// Add an extra term of the cell residual (FluidAssembler::
+    /// add_cell_terms(); call after setup()).
+    void
+    add_cell_terms(const FluidCellTerms<dim> *term);
+
+    /// The total force of the extra cell terms at the fields of the last
+    /// residual, summed over the ranks (FluidAssembler::cell_terms_force()).
+    dealii::Tensor<1, dim>
+    cell_terms_force() const;
+
     /// du/dt at t_{n+1} (ghosted; zero for steady problems).
     const dealii::TrilinosWrappers::MPI::Vector &
     rate() const;
@@ -307,6 +325,7 @@ namespace valvefsi
     dealii::TrilinosWrappers::MPI::Vector rate_ghosted;  ///< for assembly
     dealii::TrilinosWrappers::MPI::Vector output_state;  ///< u_{n+1}, p_{n+1}
     dealii::TrilinosWrappers::MPI::Vector output_rate;   ///< udot_{n+1}
+    dealii::TrilinosWrappers::MPI::Vector output_old;    ///< u_n, p_n
 
     double current_time     = 0;
     double accepted_time    = 0; ///< of old_solution

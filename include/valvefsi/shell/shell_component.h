@@ -8,6 +8,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <valvefsi/core/component.h>
+#include <valvefsi/coupling/immersed_surface.h>
 #include <valvefsi/shell/shell_contact.h>
 #include <valvefsi/shell/shell_loads.h>
 #include <valvefsi/shell/shell_model.h>
@@ -25,10 +26,11 @@ namespace valvefsi
      * (Newton, load stepping by the time loop or by Load steps) and
      * dynamics (generalized-alpha). The shell is small and lives whole on
      * every MPI rank (the same computation everywhere; rank 0 writes).
-     * It needs no fluid mesh.
+     * It needs no fluid mesh. As an ImmersedSurface it offers its Gauss
+     * points to an immersed coupling and takes the coupling's load.
      */
     template <int dim>
-    class ShellComponent : public Component<dim>
+    class ShellComponent : public Component<dim>, public ImmersedSurface
     {
     public:
       explicit ShellComponent(const SceneContext<dim> &context);
@@ -77,6 +79,24 @@ namespace valvefsi
       std::map<std::string, double>
       phase_times() const override;
 
+      double
+      coupling_residual(const TimeStepInfo &step) override;
+
+      // ImmersedSurface
+      unsigned int
+      n_immersed_points() const override;
+      void
+      immersed_points(Points &points) const override;
+      unsigned long
+      immersed_version() const override
+      {
+        return version;
+      }
+      void
+      set_immersed_load(const Load &load) override;
+      dealii::Tensor<1, 3>
+      immersed_force() const override;
+
       const ShellModel &
       model() const
       {
@@ -107,6 +127,20 @@ namespace valvefsi
 
       void
       rebuild_sparsity();
+
+      /// The nodal displacement at the residual's time level, the velocity
+      /// there and at t_{n+1}, of the iterate u (dynamics: generalized-alpha
+      /// Newmark; statics: (u - u_n)/dt of the last predicted step), and
+      /// d v(residual's level) / d u.
+      double
+      immersed_kinematics(dealii::Vector<double> &u_eval,
+                          dealii::Vector<double> &v_eval,
+                          dealii::Vector<double> &v_new) const;
+
+      /// Add the immersed load at the iterate to f_ext (and its stiffness
+      /// to @p K).
+      void
+      assemble_immersed_load(dealii::SparseMatrix<double> *K);
 
       const SceneContext<dim>          &context;
       ShellParameters                   params;
@@ -141,6 +175,13 @@ namespace valvefsi
       };
       std::vector<OutputPoint>    output_points;
       std::vector<OutputReaction> output_reactions;
+
+      /// the immersed coupling's load (empty: none) and the step of the
+      /// coupling (the last predicted)
+      Load                 immersed_load;
+      TimeStepInfo         coupling_step;
+      bool          has_coupling_step = false;
+      unsigned long version           = 0;
 
       unsigned int last_iterations = 0;
       double       max_mipe_top = 0, max_mipe_bottom = 0;
