@@ -173,6 +173,8 @@ namespace valvefsi
     lambda_next.assign(n, 0.0);
     u1.assign(n, dealii::Tensor<1, 3>());
     u1_new.assign(n, dealii::Tensor<1, 3>());
+    // the shell must be in the fluid before anything is written
+    check_placement();
   }
 
 
@@ -180,6 +182,15 @@ namespace valvefsi
   template <int dim>
   void
   ImmersedCoupling<dim>::initialize(const double)
+  {
+    update_surface();
+  }
+
+
+
+  template <int dim>
+  void
+  ImmersedCoupling<dim>::check_placement()
   {
     update_surface();
     check_input(location->n_outside() < surface->n_immersed_points(),
@@ -299,6 +310,7 @@ namespace valvefsi
     const std::string p = "immersed ";
     v.emplace_back(p + "slip rms", violation_rms);
     v.emplace_back(p + "slip max", violation_max);
+    v.emplace_back(p + "slip flux", slip_flux);
     double mean = 0, area = 0, lmax = 0;
     for (unsigned int i = 0; i < lambda.size(); ++i)
       if (location->located()[i])

@@ -200,12 +200,14 @@ namespace valvefsi
     const auto &located = location->located();
     double      sum = 0, area = 0;
     violation_max = 0;
+    slip_flux     = 0;
     for (unsigned int i = 0; i < u1_new.size(); ++i)
       if (located[i])
         {
           const double slip =
             (u1_new[i] - points.new_velocity[i]) * points.normal[i];
           sum += points.weight[i] * slip * slip;
+          slip_flux += points.weight[i] * slip;
           area += points.weight[i];
           violation_max = std::max(violation_max, std::abs(slip));
         }

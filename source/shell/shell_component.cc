@@ -344,6 +344,7 @@ namespace valvefsi
       u_old = u;
       v_old = v;
       a_old = a;
+      ++version;
     }
 
 

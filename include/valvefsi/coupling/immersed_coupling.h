@@ -157,6 +157,11 @@ namespace valvefsi
     void
     update_band();
 
+    /// Locate the shell's initial points; an InputError if none is inside
+    /// the fluid mesh.
+    void
+    check_placement();
+
     const SceneContext<dim>    &context;
     ImmersedCouplingParameters  params;
     ImmersedFluid<dim>         *fluid   = nullptr;
@@ -175,6 +180,7 @@ namespace valvefsi
 
     /// measures of the last pass / step
     double violation_rms = 0, violation_max = 0;
+    double slip_flux = 0; ///< int (u_1 - u_2).n dA: flow through the shell
     double multiplier_change = 0;
     dealii::Tensor<1, 3> fluid_force, shell_force;
     unsigned int         band_cells = 0;

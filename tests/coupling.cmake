@@ -1,0 +1,52 @@
+# Tests of the immersed coupling of shell and fluid (issue 16): the
+# dynamic augmented Lagrangian (DAL) coupling of Hsu et al. 2015, Secs.
+# 2.4-2.5, on a closed plate immersed across a square duct
+# (tests/prm/immersed-closed-plate.prm).
+set(IMMERSED_PRM ${CMAKE_CURRENT_SOURCE_DIR}/prm/immersed-closed-plate.prm)
+
+# --- Closed plate under a steady pressure difference ----------------------
+# The pressure jump dp = 10 is carried (p(up) - p(down) within 2 %), the
+# leakage through the outlet is below 1 % of the unobstructed duct's flux
+# Q0 = 1.6745 (analytic, White, Viscous Fluid Flow, Eq. (3-48)), the
+# multiplier reduces the leakage at least 10 times against the penalty
+# alone, the leakage decreases under refinement (fluid h and shell h
+# halved), fluid and shell forces balance to 1e-12 and every shell point is
+# found. Measured: DAL 1.974e-4 (1.2e-4 Q0), penalty alone 3.865e-3 (19.6
+# times more).
+valvefsi_test(NAME immersed/closed-plate LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/immersed_leakage.py --exe ${EXE}
+  --prm ${IMMERSED_PRM} --output-dir ${OUT}/immersed-plate
+  --set "Fluid/Linear solver/Solver=direct"
+  --penalty-ratio 10
+  --refine "Geometry/Generator arguments=8, 8, 16 : 0, 0, -1 : 1, 1, 1.1 : true"
+  --refine "Shell/Geometry/Subdivisions=16")
+
+# --- The same on 2 MPI ranks: every point found, np = 2 reproduces np = 1 --
+valvefsi_test(NAME immersed/closed-plate-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${IMMERSED_PRM}
+  --output-dir ${OUT}/immersed-plate-np2 --b-np 2
+  --column "Q(outlet):1e-4" --column "p(up):1e-6" --column "p(down):1e-4"
+  --column "immersed multiplier mean:1e-6" --column "immersed fluid force z:1e-6"
+  --column "immersed shell force z:1e-6" --column "immersed points outside:0"
+  --floor 1e-3)
+
+# --- Stability: 80 mmHg across the closed plate, 1,000 steps of 1e-4 s ----
+# Blood viscosity (0.03), the leaflet material of the paper; the pressure is
+# applied at t = 0, so the plate rings: its oscillation and the leakage
+# through it must not grow, the multiplier must not drift (10 %).
+valvefsi_test(NAME immersed/stability-80mmhg LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/immersed_stability.py --exe ${EXE}
+  --prm ${IMMERSED_PRM} --output-dir ${OUT}/immersed-stability --steps 1000
+  --set "Scene/Constants=dp=106657.6" --set "Time/Time step=1e-4"
+  --set "Time/End time=0.1" --set "Fluid/Viscosity=0.03"
+  --set "Shell/Output/Energy=true"
+  --no-growth "immersed slip flux" --no-growth "Q(outlet)"
+  --no-growth "total_energy" --bounded "immersed slip flux"
+  --bounded "total_energy")
+
+# --- Bad input: one-line errors, exit 1, nothing written but run.json -----
+valvefsi_test(NAME immersed/bad-input LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/immersed_bad_input.py --exe ${EXE}
+  --prm ${IMMERSED_PRM} --prm-2d ${CMAKE_CURRENT_SOURCE_DIR}/prm/immersed-2d.prm
+  --output-dir ${OUT}/immersed-bad-input)
