@@ -11,8 +11,8 @@ set(IMMERSED_PRM ${CMAKE_CURRENT_SOURCE_DIR}/prm/immersed-closed-plate.prm)
 # multiplier reduces the leakage at least 10 times against the penalty
 # alone, the leakage decreases under refinement (fluid h and shell h
 # halved), fluid and shell forces balance to 1e-12 and every shell point is
-# found. Measured: DAL 1.974e-4 (1.2e-4 Q0), penalty alone 3.865e-3 (19.6
-# times more).
+# found. Measured: DAL 8.40e-5 (5.0e-5 Q0), penalty alone 3.7e-3 (44 times
+# more), refined 4.91e-5.
 valvefsi_test(NAME immersed/closed-plate LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/immersed_leakage.py --exe ${EXE}
   --prm ${IMMERSED_PRM} --output-dir ${OUT}/immersed-plate
@@ -32,7 +32,8 @@ valvefsi_test(NAME immersed/closed-plate-np2 LABEL quick NP 2 COMMAND
   --floor 1e-3)
 
 # --- Stability: 80 mmHg across the closed plate, 1,000 steps of 1e-4 s ----
-# Blood viscosity (0.03), the leaflet material of the paper; the pressure is
+# Blood viscosity (0.03), the leaflet material, time step and s_shell = 1e6
+# of the paper; the pressure is
 # applied at t = 0, so the plate rings: its oscillation and the leakage
 # through it must not grow, the multiplier must not drift (10 %).
 valvefsi_test(NAME immersed/stability-80mmhg LABEL quick COMMAND
@@ -40,7 +41,7 @@ valvefsi_test(NAME immersed/stability-80mmhg LABEL quick COMMAND
   --prm ${IMMERSED_PRM} --output-dir ${OUT}/immersed-stability --steps 1000
   --set "Scene/Constants=dp=106657.6" --set "Time/Time step=1e-4"
   --set "Time/End time=0.1" --set "Fluid/Viscosity=0.03"
-  --set "Shell/Output/Energy=true"
+  --set "Immersed coupling/Tau_M scaling=1e6" --set "Shell/Output/Energy=true"
   --no-growth "immersed slip flux" --no-growth "Q(outlet)"
   --no-growth "total_energy" --bounded "immersed slip flux"
   --bounded "total_energy")
@@ -50,3 +51,15 @@ valvefsi_test(NAME immersed/bad-input LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/immersed_bad_input.py --exe ${EXE}
   --prm ${IMMERSED_PRM} --prm-2d ${CMAKE_CURRENT_SOURCE_DIR}/prm/immersed-2d.prm
   --output-dir ${OUT}/immersed-bad-input)
+
+# --- Moving mesh: the closed plate in a duct whose walls pulse (ALE) ------
+# Two periods of the wall motion (tests/prm/immersed-closed-plate-ale.prm):
+# the pressure jump stays dp (mean over the last half period within 10 %;
+# the wall motion adds a dynamic pressure), the flow through the plate and
+# the multiplier do not grow or drift (the last quarter against the first).
+valvefsi_test(NAME immersed/closed-plate-ale LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/immersed_stability.py --exe ${EXE}
+  --prm ${CMAKE_CURRENT_SOURCE_DIR}/prm/immersed-closed-plate-ale.prm
+  --output-dir ${OUT}/immersed-ale --steps 40
+  --set "Fluid/Linear solver/Solver=direct" --jump 10:0.1
+  --no-growth "immersed slip flux" --bounded "immersed slip flux" --slack 0.1)

@@ -49,10 +49,17 @@ namespace valvefsi
                       "through the shell (Hsu et al. 2015, Eq. (15): 1e6); "
                       "1: no scaling.");
     prm.declare_entry("Band width",
-                      "1",
+                      "0.75",
                       Double(0),
-                      "The cells whose centre is closer than this many of "
-                      "their diameters to a shell point get s_shell.");
+                      "b: s_shell acts on the cells whose centre is closer "
+                      "than b of their diameters to a shell point; between "
+                      "b and 2 b the factor on tau_M returns log-linearly "
+                      "to 1 (a cell crossing the edge of the band as the "
+                      "shell or the mesh moves changes its stabilization "
+                      "gradually). Wider bands (1 and more) leave so many "
+                      "cells without pressure stabilization that spurious "
+                      "pressure modes appear on moving meshes "
+                      "(tests/prm/immersed-closed-plate-ale.prm).");
     prm.declare_entry(
       "Location tolerance",
       "1e-6",
@@ -183,6 +190,8 @@ namespace valvefsi
   void
   ImmersedCoupling<dim>::initialize(const double)
   {
+    // located again on the fluid's configuration of t0
+    surface_version = ~0UL;
     update_surface();
   }
 
@@ -192,7 +201,8 @@ namespace valvefsi
   void
   ImmersedCoupling<dim>::check_placement()
   {
-    update_surface();
+    // on the undeformed configuration (a moving mesh is not set up yet)
+    update_surface(&fluid->immersed_reference_mapping());
     check_input(location->n_outside() < surface->n_immersed_points(),
                 "Shell",
                 "Geometry",

@@ -3,6 +3,7 @@
 #include <deal.II/dofs/dof_accessor.h>
 #include <deal.II/grid/tria_accessor.h>
 #include <deal.II/grid/tria_iterator.h>
+#include <deal.II/numerics/rtree.h>
 
 #include <valvefsi/coupling/immersed_coupling.h>
 
@@ -32,8 +33,10 @@ namespace valvefsi
 
   template <int dim>
   void
-  ImmersedCoupling<dim>::update_surface()
+  ImmersedCoupling<dim>::update_surface(const dealii::Mapping<dim> *mapping)
   {
+    const auto &fluid_mapping =
+      mapping != nullptr ? *mapping : fluid->immersed_mapping();
     dealii::Timer timer;
     surface->immersed_points(points);
     const unsigned long sv = surface->immersed_version();
@@ -44,8 +47,8 @@ namespace valvefsi
         for (unsigned int i = 0; i < x.size(); ++i)
           x[i] = to_point<dim>(points.position[i]);
         location->update(x,
-                         fluid->immersed_mapping(),
-                         params.incremental && mv == mesh_version);
+                         fluid_mapping,
+                         params.incremental);
         // shape values of the local points
         const unsigned int n_s = scalar_fe->n_dofs_per_cell();
         const auto        &ref = location->reference_point();
@@ -53,7 +56,7 @@ namespace valvefsi
         for (unsigned int j = 0; j < ref.size(); ++j)
           for (unsigned int a = 0; a < n_s; ++a)
             shape[j * n_s + a] = scalar_fe->shape_value(a, ref[j]);
-        update_band();
+        update_band(fluid_mapping);
         surface_version = sv;
         mesh_version    = mv;
       }
@@ -74,23 +77,22 @@ namespace valvefsi
 
   template <int dim>
   void
-  ImmersedCoupling<dim>::update_band()
+  ImmersedCoupling<dim>::update_band(const dealii::Mapping<dim> &mapping)
   {
-    band.assign(context.triangulation.n_active_cells(), 0);
+    band.assign(context.triangulation.n_active_cells(), 1.0f);
     band_cells = 0;
-    if (params.tau_m_scaling == 1.0)
+    if (params.tau_m_scaling == 1.0 || points.position.empty())
       return;
-    // the shell's bounding box, for a cheap rejection of far cells
-    dealii::Point<3> lo = points.position.empty() ? dealii::Point<3>() :
-                                                    points.position[0],
-                     hi = lo;
-    for (const auto &x : points.position)
-      for (unsigned int d = 0; d < 3; ++d)
-        {
-          lo[d] = std::min(lo[d], x[d]);
-          hi[d] = std::max(hi[d], x[d]);
-        }
-    const auto &mapping = fluid->immersed_mapping();
+    // The factor on tau_M is 1/sqrt(s_shell) within b = Band width cell
+    // diameters of the nearest shell point and grows log-linearly to 1 at
+    // 2 b: a cell that the moving mesh or shell carries across the edge of
+    // the band changes its stabilization gradually (a jump of tau_M from
+    // one step to the next excites spurious pressure modes).
+    std::vector<dealii::Point<dim>> x(points.position.size());
+    for (unsigned int i = 0; i < x.size(); ++i)
+      x[i] = to_point<dim>(points.position[i]);
+    const auto   tree     = dealii::pack_rtree(x);
+    const double exponent = -0.5 * std::log(params.tau_m_scaling);
     for (const auto &cell : context.triangulation.active_cell_iterators())
       {
         if (!cell->is_locally_owned())
@@ -103,20 +105,18 @@ namespace valvefsi
         double diameter = 0;
         for (const auto &v : vertices)
           diameter = std::max(diameter, 2 * center.distance(v));
-        const double reach = params.band_width * diameter;
-        bool         near  = true;
-        for (unsigned int d = 0; d < dim; ++d)
-          near = near && center[d] > lo[d] - reach && center[d] < hi[d] + reach;
-        if (!near)
+        std::vector<dealii::Point<dim>> nearest;
+        tree.query(boost::geometry::index::nearest(center, 1),
+                   std::back_inserter(nearest));
+        const double d = nearest[0].distance(center) /
+                         (params.band_width * diameter + 1e-300);
+        if (d >= 2)
           continue;
-        const double reach2 = reach * reach;
-        for (const auto &x : points.position)
-          if (to_point<dim>(x).distance_square(center) < reach2)
-            {
-              band[cell->active_cell_index()] = 1;
-              ++band_cells;
-              break;
-            }
+        const double weight = std::min(1.0, 2.0 - d); // 1 inside the band
+        band[cell->active_cell_index()] =
+          static_cast<float>(std::exp(weight * exponent));
+        if (d < 1)
+          ++band_cells;
       }
   }
 
@@ -234,9 +234,9 @@ namespace valvefsi
     const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
     const
   {
-    // tau_M = (s_shell (C_t / dt^2 + a.G a + C_I nu^2 G:G))^{-1/2}
-    return band[cell->active_cell_index()] ? 1.0 / std::sqrt(params.tau_m_scaling) :
-                                             1.0;
+    // tau_M = (s_shell (C_t / dt^2 + a.G a + C_I nu^2 G:G))^{-1/2} in the
+    // band (update_band())
+    return band[cell->active_cell_index()];
   }
 
 

@@ -334,6 +334,15 @@ namespace valvefsi
 
 
   template <int dim>
+  const dealii::Mapping<dim> &
+  FluidComponent<dim>::immersed_reference_mapping() const
+  {
+    return *geometry.reference;
+  }
+
+
+
+  template <int dim>
   unsigned long
   FluidComponent<dim>::immersed_geometry_version() const
   {

@@ -35,6 +35,8 @@ def main():
     p.add_argument("--no-growth", action="append", default=[])
     p.add_argument("--bounded", action="append", default=[])
     p.add_argument("--slack", type=float, default=0.0)
+    p.add_argument("--jump", help="DP:TOL: mean over Q4 of p(up) - p(down) "
+                   "within TOL * DP of DP (hydrostatic across the shell)")
     a = p.parse_args()
     rc = run_scene(a.exe, a.prm, a.set, a.output_dir, a.np, a.mpiexec)
     rows = read_csv(os.path.join(a.output_dir, "functionals.csv"))
@@ -62,6 +64,14 @@ def main():
     ok = ok and good
     print("%s multiplier mean: Q2 %.6g, Q4 %.6g, drift %.3g (limit %.2g)"
           % ("PASS" if good else "FAIL", m2, m4, abs(m4 - m2) / abs(m2), a.drift))
+    if a.jump:
+        dp, tol = (float(x) for x in a.jump.split(":"))
+        j = mean([u - d for u, d in zip(col(quarter[3], "p(up)"),
+                                         col(quarter[3], "p(down)"))])
+        good = abs(j - dp) <= tol * abs(dp)
+        ok = ok and good
+        print("%s pressure jump (mean over Q4) %.5g, dp = %.5g (tolerance %.2g)"
+              % ("PASS" if good else "FAIL", j, dp, tol))
     for c in a.no_growth:
         v1, v4 = col(quarter[0], c), col(quarter[3], c)
         o1 = max(abs(x - mean(v1)) for x in v1)

@@ -23,7 +23,7 @@ namespace valvefsi
     bool   multiplier         = true;
     double relaxation         = 0; ///< r: lambda <- (lambda + ...)/(1 + r)
     double tau_m_scaling      = 1e6; ///< s_shell
-    double band_width         = 1;   ///< in cell diameters
+    double band_width         = 0.75; ///< in cell diameters
     double location_tolerance = 1e-6;
     bool   incremental        = true;
 
@@ -136,9 +136,10 @@ namespace valvefsi
 
   private:
     /// The shell's points at its iterate; located (again) if the shell or
-    /// the mesh moved; penalty tensors and the tau_M band.
+    /// the mesh moved (on @p mapping, default the fluid's); penalty tensors
+    /// and the tau_M band.
     void
-    update_surface();
+    update_surface(const dealii::Mapping<dim> *mapping = nullptr);
 
     /// The fluid velocity u_1 at the points at t_n + w (t_{n+1} - t_n):
     /// evaluated by the owners of the points' cells, summed over the ranks.
@@ -155,7 +156,7 @@ namespace valvefsi
     measure_violation();
 
     void
-    update_band();
+    update_band(const dealii::Mapping<dim> &mapping);
 
     /// Locate the shell's initial points; an InputError if none is inside
     /// the fluid mesh.
@@ -175,7 +176,8 @@ namespace valvefsi
     std::vector<dealii::Tensor<1, 3>>          u1, u1_new;
     /// shape values of scalar_fe at the local points (n_s per point)
     std::vector<double> shape;
-    std::vector<char>   band;
+    /// factor on tau_M per active cell (1 away from the shell)
+    std::vector<float> band;
     unsigned long       surface_version = ~0UL, mesh_version = ~0UL;
 
     /// measures of the last pass / step

@@ -35,6 +35,11 @@ namespace valvefsi
     virtual const dealii::Mapping<dim> &
     immersed_mapping() const = 0;
 
+    /// The undeformed configuration (usable from setup on; a moving mesh's
+    /// current configuration only after its initialization).
+    virtual const dealii::Mapping<dim> &
+    immersed_reference_mapping() const = 0;
+
     /// Changes whenever the configuration changes.
     virtual unsigned long
     immersed_geometry_version() const = 0;

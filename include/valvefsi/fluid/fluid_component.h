@@ -111,6 +111,9 @@ namespace valvefsi
     const dealii::Mapping<dim> &
     immersed_mapping() const override;
 
+    const dealii::Mapping<dim> &
+    immersed_reference_mapping() const override;
+
     unsigned long
     immersed_geometry_version() const override;
 
