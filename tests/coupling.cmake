@@ -1,8 +1,8 @@
 # Tests of the immersed coupling of shell and fluid (issue 16): the
 # dynamic augmented Lagrangian (DAL) coupling of Hsu et al. 2015, Secs.
 # 2.4-2.5, on a closed plate immersed across a square duct
-# (tests/prm/immersed-closed-plate.prm).
-set(IMMERSED_PRM ${CMAKE_CURRENT_SOURCE_DIR}/prm/immersed-closed-plate.prm)
+# (prm/immersed-closed-plate.prm).
+set(IMMERSED_PRM ${PRM}/immersed-closed-plate.prm)
 
 # --- Closed plate under a steady pressure difference ----------------------
 # The pressure jump dp = 10 is carried (p(up) - p(down) within 2 %), the
@@ -63,3 +63,34 @@ valvefsi_test(NAME immersed/closed-plate-ale LABEL quick COMMAND
   --output-dir ${OUT}/immersed-ale --steps 40
   --set "Fluid/Linear solver/Solver=direct" --jump 10:0.1
   --no-growth "immersed slip flux" --bounded "immersed slip flux" --slack 0.1)
+
+# --- Manufactured solution of the coupled problem --------------------------
+# A free plate carried by a plug flow with a pressure jump across it
+# (tests/prm/immersed-mms-plug.prm): the fluid velocity, pressure and plate
+# displacement errors at t = 0.24 (largest jump) decrease with h and dt
+# halved. Measured orders (levels 0-1): u 0.63, p 0.54, plate 0.62.
+valvefsi_test(NAME immersed/mms-plug LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/immersed_mms.py --exe ${EXE}
+  --prm ${CMAKE_CURRENT_SOURCE_DIR}/prm/immersed-mms-plug.prm
+  --output-dir ${OUT}/immersed-mms --levels 2 --min-order 0.4)
+valvefsi_test(NAME immersed/mms-plug-convergence LABEL long COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/immersed_mms.py --exe ${EXE}
+  --prm ${CMAKE_CURRENT_SOURCE_DIR}/prm/immersed-mms-plug.prm
+  --output-dir ${OUT}/immersed-mms-long --levels 3 --min-order 0.4)
+
+# --- Several patches and contact on ---------------------------------------
+# The plate as two patches joined at x = 0.5 (prm/data/two-half-plates.patch,
+# smooth joint) with leaflet contact enabled reproduces the single patch
+# (the same discrete plate; the contact search runs in every Newton step).
+valvefsi_test(NAME immersed/closed-plate-two-patches LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --prm ${IMMERSED_PRM} --output-dir ${OUT}/immersed-plate-two-patches
+  --b-set "Shell/Geometry/Source=patch file"
+  --b-set "Shell/Geometry/File=data/two-half-plates.patch"
+  --b-set "Shell/Geometry/Subdivisions=4, 8"
+  --b-set "Shell/Geometry/Merge tolerance=1e-8"
+  --b-set "Shell/Boundary conditions/Pinned=0:u0 | 0:v0 | 0:v1 | 1:u1 | 1:v0 | 1:v1"
+  --b-set "Shell/Contact/Enabled=true"
+  --column "Q(outlet):1e-6" --column "p(up):1e-8"
+  --column "immersed multiplier mean:1e-8" --column "immersed force balance:1"
+  --floor 1e-3)

@@ -101,6 +101,12 @@ namespace valvefsi
         if (auto *t = dynamic_cast<const FluidCellTerms<dim> *>(c))
           cell_terms.push_back(t);
       }
+    // ML's monolithic AMG does not converge with the immersed coupling's
+    // reduced tau_M near the shell (thousands of GMRES iterations where
+    // ILU needs a few): 'auto' is ILU then
+    if (!cell_terms.empty() && linear_params.automatic_preconditioner)
+      linear_params.preconditioner =
+        LinearSolverParameters::Preconditioner::ilu;
   }
 
 

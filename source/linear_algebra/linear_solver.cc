@@ -29,7 +29,8 @@ namespace valvefsi
       "Preconditioner of GMRES on the component's monolithic matrix: 'auto' "
       "is 'amg' for transient and 'ilu' for steady problems, the same rule "
       "for every component (the fluid's monolithic AMG does not converge for "
-      "steady saddle-point systems), 'ilu' "
+      "steady saddle-point systems), except 'ilu' for a fluid with an "
+      "immersed shell (nor for the reduced tau_M near the shell), 'ilu' "
       "(Ifpack ILU(k), additive Schwarz over ranks), 'amg' (ML algebraic "
       "multigrid with the constant modes of all components), 'lu' (sparse LU "
       "of the matrix it was built from, reused while it pays).");
@@ -120,6 +121,7 @@ namespace valvefsi
       {"adaptive", Rebuild::adaptive}};
     prm.enter_subsection("Linear solver");
     solver = prm.get("Solver") == "direct" ? Solver::direct : Solver::gmres;
+    automatic_preconditioner = prm.get("Preconditioner") == "auto";
     preconditioner =
       resolve(preconditioners.at(prm.get("Preconditioner")), steady);
     relative_tolerance  = prm.get_double("Relative tolerance");

@@ -9,6 +9,7 @@
 #include <valvefsi/shell/shell_assembly.h>
 #include <valvefsi/shell/shell_component.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -381,8 +382,12 @@ namespace valvefsi
       const double t = step ? step->t_alpha_f() : target.time;
       loads->assemble(
         t, target.load_factor, u_eval, params.linear, f_ext, K, af);
-      assemble_immersed_load(K);
-      const double scale = std::max(f_int.l2_norm(), f_ext.l2_norm());
+      // (the immersed load is the difference of two large terms, the
+      // penalty force on the fluid's and on the shell's velocity: its
+      // round-off is relative to the larger one)
+      const double immersed_scale = assemble_immersed_load(K);
+      double scale =
+        std::max({f_int.l2_norm(), f_ext.l2_norm(), immersed_scale});
       residual           = f_int;
       residual -= f_ext;
       if (contact)
@@ -408,6 +413,11 @@ namespace valvefsi
           acc.add(params.mass_damping, vel);
           mass.vmult(ma, acc);
           residual += ma;
+          // with the immersed load the residual is a balance of inertia
+          // and penalty forces that may both be much larger than f_int
+          // and f_ext: its round-off is relative to the inertia too
+          if (!immersed_load.force.empty())
+            scale = std::max(scale, ma.l2_norm());
           if (K)
             add_scaled(*K,
                        s.alpha_m / (s.beta * dt * dt) + params.mass_damping *
@@ -789,12 +799,14 @@ namespace valvefsi
 
 
     template <int dim>
-    void
+    double
     ShellComponent<dim>::assemble_immersed_load(
       dealii::SparseMatrix<double> *K)
     {
       if (immersed_load.force.empty())
-        return;
+        return 0;
+      dealii::Timer          timer;
+      dealii::Vector<double> gross(f_ext.size());
       dealii::Vector<double> u_eval, v_eval, v_new;
       const double           cv = immersed_kinematics(u_eval, v_eval, v_new);
       unsigned int           i  = 0;
@@ -812,7 +824,11 @@ namespace valvefsi
               {
                 const double Na = p.d[a][0];
                 for (unsigned int c = 0; c < 3; ++c)
-                  f_ext[3 * e.nodes[a] + c] += Na * f[c];
+                  {
+                    f_ext[3 * e.nodes[a] + c] += Na * f[c];
+                    gross[3 * e.nodes[a] + c] +=
+                      Na * immersed_load.force[i][c];
+                  }
                 if (K != nullptr)
                   for (unsigned int b = 0; b < e.nodes.size(); ++b)
                     {
@@ -827,6 +843,8 @@ namespace valvefsi
               }
             ++i;
           }
+      immersed_time += timer.wall_time();
+      return gross.l2_norm();
     }
 
 
@@ -1023,6 +1041,8 @@ namespace valvefsi
     ShellComponent<dim>::phase_times() const
     {
       std::map<std::string, double> t{{"shell assembly", assembly_time},
+                                      {"shell immersed load assembly",
+                                       immersed_time},
                                       {"shell solve", solve_time}};
       if (contact)
         t["shell contact search"] = contact->search_time();

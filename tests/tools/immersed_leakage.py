@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The closed plate of tests/prm/immersed-closed-plate.prm: a plate immersed
+"""The closed plate of prm/immersed-closed-plate.prm: a plate immersed
 across a square duct (side a, length L, viscosity mu, density 1) under a
 pressure difference dp. Checks, at the last row of each run:
 

@@ -45,6 +45,8 @@ namespace valvefsi
 
     Solver         solver              = Solver::gmres;
     Preconditioner preconditioner      = Preconditioner::ilu;
+    /// the .prm said 'auto' (a component may refine the rule in connect())
+    bool automatic_preconditioner = false;
     double         relative_tolerance  = 1e-4;
     bool           adaptive_tolerance  = true;
     double         initial_tolerance   = 1e-2;

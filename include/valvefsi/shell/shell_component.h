@@ -138,8 +138,9 @@ namespace valvefsi
                           dealii::Vector<double> &v_new) const;
 
       /// Add the immersed load at the iterate to f_ext (and its stiffness
-      /// to @p K).
-      void
+      /// to @p K); returns the norm of its force part (the scale of its
+      /// round-off).
+      double
       assemble_immersed_load(dealii::SparseMatrix<double> *K);
 
       const SceneContext<dim>          &context;
@@ -186,6 +187,7 @@ namespace valvefsi
       unsigned int last_iterations = 0;
       double       max_mipe_top = 0, max_mipe_bottom = 0;
       double       assembly_time = 0, solve_time = 0, contact_time = 0;
+      double       immersed_time = 0; ///< (part of assembly_time)
     };
   } // namespace shell
 } // namespace valvefsi
