@@ -173,6 +173,24 @@ def mms_table(full, repeats):
     return bc.table(header, rows), plot
 
 
+def paired(repeats):
+    """Incremental against full location on MMS level 0, A B A B ...: the
+    median of the pairwise whole-process wall-time ratios (the machine's
+    drift hits both alike)."""
+    walls = {"incremental": [], "full": []}
+    for k in range(max(repeats, 5)):
+        for loc in ("incremental", "full"):
+            out = os.path.join(bc.WORK, "immersed-pair-%s-%d" % (loc, k))
+            walls[loc].append(run(MMS, ["Immersed coupling/Point location=" + loc],
+                                  out)[0])
+    ratios = [a / b for a, b in zip(walls["incremental"], walls["full"])]
+    return ("Paired runs of level 0 (%d pairs, A B A B ...): incremental %.2f s, "
+            "full %.2f s (medians); ratio incremental / full %.3f (min %.3f, "
+            "max %.3f).\n" % (len(ratios), statistics.median(walls["incremental"]),
+                               statistics.median(walls["full"]),
+                               statistics.median(ratios), min(ratios), max(ratios)))
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -194,6 +212,7 @@ def main():
     md += ("Growth: %.3f MB per step (the peer: ~%.0f MB per step).\n\n"
            % (growth, PEER_MB_PER_STEP))
     md += "## 3. Manufactured solution: error against time\n\n" + mms + "\n"
+    md += paired(a.repeats) + "\n"
     out = os.path.join(bc.ROOT, "doc", "benchmarks", "immersed.md")
     with open(out, "w") as f:
         f.write(md)

@@ -142,7 +142,8 @@ namespace valvefsi
 
   template <int dim>
   void
-  ImmersedCoupling<dim>::connect(const std::vector<Component<dim> *> &components)
+  ImmersedCoupling<dim>::connect(
+    const std::vector<Component<dim> *> &components)
   {
     for (auto *c : components)
       {
@@ -285,15 +286,14 @@ namespace valvefsi
         lambda_next[i] = lambda[i];
         if (!params.multiplier || !located[i])
           continue;
-        const double slip =
-          (u1[i] - points.velocity[i]) * points.normal[i];
-        lambda_next[i] = (lambda[i] + params.normal_penalty * slip) /
+        const double slip = (u1[i] - points.velocity[i]) * points.normal[i];
+        lambda_next[i]    = (lambda[i] + params.normal_penalty * slip) /
                          (1.0 + params.relaxation);
-        multiplier_change = std::max(multiplier_change,
-                                     std::abs(lambda_next[i] - lambda[i]));
+        multiplier_change =
+          std::max(multiplier_change, std::abs(lambda_next[i] - lambda[i]));
       }
     // force balance: what the fluid's residual and the shell's received
-    fluid_force = 0;
+    fluid_force   = 0;
     const auto ff = fluid->immersed_force();
     for (unsigned int d = 0; d < dim && d < 3; ++d)
       fluid_force[d] = -ff[d];
@@ -316,7 +316,7 @@ namespace valvefsi
   FunctionalValues
   ImmersedCoupling<dim>::functionals(const TimeStepInfo &)
   {
-    FunctionalValues v;
+    FunctionalValues  v;
     const std::string p = "immersed ";
     v.emplace_back(p + "slip rms", violation_rms);
     v.emplace_back(p + "slip max", violation_max);

@@ -46,9 +46,7 @@ namespace valvefsi
         std::vector<dealii::Point<dim>> x(points.position.size());
         for (unsigned int i = 0; i < x.size(); ++i)
           x[i] = to_point<dim>(points.position[i]);
-        location->update(x,
-                         fluid_mapping,
-                         params.incremental);
+        location->update(x, fluid_mapping, params.incremental);
         // shape values of the local points
         const unsigned int n_s = scalar_fe->n_dofs_per_cell();
         const auto        &ref = location->reference_point();
@@ -67,8 +65,8 @@ namespace valvefsi
       {
         const auto nn = dealii::symmetrize(
           dealii::outer_product(points.normal[i], points.normal[i]));
-        beta[i] = params.tangential_penalty * (I - nn) +
-                  params.normal_penalty * nn;
+        beta[i] =
+          params.tangential_penalty * (I - nn) + params.normal_penalty * nn;
       }
     location_time += timer.wall_time();
   }
@@ -108,8 +106,8 @@ namespace valvefsi
         std::vector<dealii::Point<dim>> nearest;
         tree.query(boost::geometry::index::nearest(center, 1),
                    std::back_inserter(nearest));
-        const double d = nearest[0].distance(center) /
-                         (params.band_width * diameter + 1e-300);
+        const double d =
+          nearest[0].distance(center) / (params.band_width * diameter + 1e-300);
         if (d >= 2)
           continue;
         const double weight = std::min(1.0, 2.0 - d); // 1 inside the band
@@ -128,14 +126,14 @@ namespace valvefsi
     const double                       w,
     std::vector<dealii::Tensor<1, 3>> &result) const
   {
-    using Level                = typename ImmersedFluid<dim>::Level;
-    const auto        &dh      = fluid->immersed_dof_handler();
-    const auto        &fe      = dh.get_fe();
-    const auto        &old     = fluid->immersed_state(Level::old);
-    const auto        &current = fluid->immersed_state(Level::iterate);
-    const unsigned int n_s     = scalar_fe->n_dofs_per_cell();
-    const unsigned int n       = points.position.size();
-    std::vector<double> values(3 * n, 0.0);
+    using Level                    = typename ImmersedFluid<dim>::Level;
+    const auto            &dh      = fluid->immersed_dof_handler();
+    const auto            &fe      = dh.get_fe();
+    const auto            &old     = fluid->immersed_state(Level::old);
+    const auto            &current = fluid->immersed_state(Level::iterate);
+    const unsigned int     n_s     = scalar_fe->n_dofs_per_cell();
+    const unsigned int     n       = points.position.size();
+    std::vector<double>    values(3 * n, 0.0);
     dealii::Vector<double> u_old(fe.n_dofs_per_cell()),
       u_new(fe.n_dofs_per_cell());
     for (const auto &cell : dh.active_cell_iterators())
@@ -172,17 +170,17 @@ namespace valvefsi
   {
     dealii::Timer timer;
     fluid_velocity(step.scheme.alpha_f, u1);
-    const auto             &located = location->located();
-    ImmersedSurface::Load   load;
-    const unsigned int      n = points.position.size();
+    const auto           &located = location->located();
+    ImmersedSurface::Load load;
+    const unsigned int    n = points.position.size();
     load.force.resize(n);
     load.stiffness.resize(n);
     for (unsigned int i = 0; i < n; ++i)
       if (located[i])
         {
           // f = w (lambda n + beta (u_1 - u_2)) = force - stiffness u_2
-          const double w    = points.weight[i];
-          load.force[i]     = w * (lambda[i] * points.normal[i] + beta[i] * u1[i]);
+          const double w = points.weight[i];
+          load.force[i]  = w * (lambda[i] * points.normal[i] + beta[i] * u1[i]);
           load.stiffness[i] = w * beta[i];
         }
     surface->set_immersed_load(load);
@@ -220,8 +218,7 @@ namespace valvefsi
   template <int dim>
   bool
   ImmersedCoupling<dim>::acts_on(
-    const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
-    const
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const
   {
     return location->has_points(cell->active_cell_index());
   }
@@ -231,8 +228,7 @@ namespace valvefsi
   template <int dim>
   double
   ImmersedCoupling<dim>::tau_m_scaling(
-    const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
-    const
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const
   {
     // tau_M = (s_shell (C_t / dt^2 + a.G a + C_I nu^2 G:G))^{-1/2} in the
     // band (update_band())
@@ -243,10 +239,11 @@ namespace valvefsi
 
   template <int dim>
   void
-  ImmersedCoupling<dim>::add_cell(const typename FluidCellTerms<dim>::Cell &cell,
-                                  const bool           with_matrix,
-                                  std::vector<double> &R,
-                                  std::vector<double> &K) const
+  ImmersedCoupling<dim>::add_cell(
+    const typename FluidCellTerms<dim>::Cell &cell,
+    const bool                                with_matrix,
+    std::vector<double>                      &R,
+    std::vector<double>                      &K) const
   {
     const auto         start = std::chrono::steady_clock::now();
     const unsigned int n_s   = cell.n_s;
@@ -264,9 +261,8 @@ namespace valvefsi
           for (unsigned int c = 0; c < dim; ++c)
             u[c] += N[a] * U[a][c];
         const double               w = points.weight[i];
-        const dealii::Tensor<1, 3> t =
-          w * (lambda[i] * points.normal[i] +
-               beta[i] * (u - points.velocity[i]));
+        const dealii::Tensor<1, 3> t = w * (lambda[i] * points.normal[i] +
+                                            beta[i] * (u - points.velocity[i]));
         for (unsigned int c = 0; c < dim; ++c)
           for (unsigned int a = 0; a < n_s; ++a)
             R[c * n_s + a] += N[a] * t[c];
@@ -286,9 +282,9 @@ namespace valvefsi
                 }
             }
       }
-    fluid_terms_time += std::chrono::duration<double>(
-                          std::chrono::steady_clock::now() - start)
-                          .count();
+    fluid_terms_time +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+        .count();
   }
 
 

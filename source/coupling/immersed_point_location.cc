@@ -48,14 +48,14 @@ namespace valvefsi
     const dealii::Mapping<dim>            &mapping)
   {
     const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
-    const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm);
-    const std::size_t  n    = points.size();
-    const std::size_t  begin = n * rank / n_ranks;
-    const std::size_t  end   = n * (rank + 1) / n_ranks;
+    const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(comm);
+    const std::size_t  n       = points.size();
+    const std::size_t  begin   = n * rank / n_ranks;
+    const std::size_t  end     = n * (rank + 1) / n_ranks;
 
     const std::vector<dealii::Point<dim>> chunk(points.begin() + begin,
                                                 points.begin() + end);
-    std::vector<unsigned int> chunk_index(end - begin);
+    std::vector<unsigned int>             chunk_index(end - begin);
     for (std::size_t i = begin; i < end; ++i)
       chunk_index[i - begin] = i;
 
@@ -112,7 +112,7 @@ namespace valvefsi
     const std::vector<dealii::Point<dim>> &points,
     const dealii::Mapping<dim>            &mapping)
   {
-    bool ok = true;
+    bool                            ok = true;
     std::vector<dealii::Point<dim>> updated(local_reference.size());
     for (const auto &cell : triangulation.active_cell_iterators())
       {
@@ -129,8 +129,8 @@ namespace valvefsi
                   mapping.transform_real_to_unit_cell(cell,
                                                       points[local_index[j]]);
               }
-            catch (const typename dealii::Mapping<
-                   dim>::ExcTransformationFailed &)
+            catch (
+              const typename dealii::Mapping<dim>::ExcTransformationFailed &)
               {
                 ok = false;
                 break;
@@ -157,12 +157,10 @@ namespace valvefsi
     std::vector<std::tuple<unsigned int, unsigned int, dealii::Point<dim>>>
       &entries)
   {
-    std::sort(entries.begin(),
-              entries.end(),
-              [](const auto &a, const auto &b) {
-                return std::make_pair(std::get<0>(a), std::get<1>(a)) <
-                       std::make_pair(std::get<0>(b), std::get<1>(b));
-              });
+    std::sort(entries.begin(), entries.end(), [](const auto &a, const auto &b) {
+      return std::make_pair(std::get<0>(a), std::get<1>(a)) <
+             std::make_pair(std::get<0>(b), std::get<1>(b));
+    });
     const unsigned int n_cells = triangulation.n_active_cells();
     cell_ptr.assign(n_cells + 1, 0);
     local_index.resize(entries.size());

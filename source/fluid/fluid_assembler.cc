@@ -493,9 +493,9 @@ namespace valvefsi
         for (unsigned int i = 0; i < dim; ++i)
           v.f[i] = s.force_values[i];
       }
-    v.s = s.cell_scaling *
-          (s.has_scaling ? scaling->function().value(fv.quadrature_point(q)) :
-                           1.0);
+    v.s =
+      s.cell_scaling *
+      (s.has_scaling ? scaling->function().value(fv.quadrature_point(q)) : 1.0);
     v.G = element_metric<dim>(fv.inverse_jacobian(q));
   }
 

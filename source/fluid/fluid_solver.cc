@@ -1046,7 +1046,8 @@ namespace valvefsi
     options.mapping = geometry.step;
     auto force      = fluid_assembler->cell_terms_force(fields, options);
     for (unsigned int d = 0; d < dim; ++d)
-      force[d] = dealii::Utilities::MPI::sum(force[d], context.mpi_communicator);
+      force[d] =
+        dealii::Utilities::MPI::sum(force[d], context.mpi_communicator);
     return force;
   }
 

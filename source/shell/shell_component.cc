@@ -386,9 +386,9 @@ namespace valvefsi
       // penalty force on the fluid's and on the shell's velocity: its
       // round-off is relative to the larger one)
       const double immersed_scale = assemble_immersed_load(K);
-      double scale =
+      double       scale =
         std::max({f_int.l2_norm(), f_ext.l2_norm(), immersed_scale});
-      residual           = f_int;
+      residual = f_int;
       residual -= f_ext;
       if (contact)
         contact->assemble(u_eval, residual, K, af);
@@ -722,9 +722,9 @@ namespace valvefsi
       const double af = s.alpha_f;
       for (unsigned int i = 0; i < n; ++i)
         {
-          const double a1 = (u[i] - u_old[i] - dt * v_old[i]) /
-                              (s.beta * dt * dt) -
-                            (0.5 / s.beta - 1) * a_old[i];
+          const double a1 =
+            (u[i] - u_old[i] - dt * v_old[i]) / (s.beta * dt * dt) -
+            (0.5 / s.beta - 1) * a_old[i];
           v_new[i]  = v_old[i] + dt * ((1 - s.gamma) * a_old[i] + s.gamma * a1);
           v_eval[i] = v_old[i] + af * (v_new[i] - v_old[i]);
           u_eval[i] = u_old[i] + af * (u[i] - u_old[i]);
@@ -766,8 +766,9 @@ namespace valvefsi
                 xu[c] = q[c];
                 xv[c] = q[3 + c];
               }
-            const dealii::Tensor<1, 3> normal = dealii::cross_product_3d(xu, xv);
-            const double               jac    = normal.norm();
+            const dealii::Tensor<1, 3> normal =
+              dealii::cross_product_3d(xu, xv);
+            const double jac   = normal.norm();
             points.position[i] = shell_model.current_point(e, p, u_eval);
             points.normal[i]   = normal / jac;
             points.weight[i]   = p.weight * jac;
@@ -800,8 +801,7 @@ namespace valvefsi
 
     template <int dim>
     double
-    ShellComponent<dim>::assemble_immersed_load(
-      dealii::SparseMatrix<double> *K)
+    ShellComponent<dim>::assemble_immersed_load(dealii::SparseMatrix<double> *K)
     {
       if (immersed_load.force.empty())
         return 0;
@@ -826,8 +826,7 @@ namespace valvefsi
                 for (unsigned int c = 0; c < 3; ++c)
                   {
                     f_ext[3 * e.nodes[a] + c] += Na * f[c];
-                    gross[3 * e.nodes[a] + c] +=
-                      Na * immersed_load.force[i][c];
+                    gross[3 * e.nodes[a] + c] += Na * immersed_load.force[i][c];
                   }
                 if (K != nullptr)
                   for (unsigned int b = 0; b < e.nodes.size(); ++b)

@@ -17,13 +17,12 @@ pressure difference dp. Checks, at the last row of each run:
   * with --refine SET...: the scene once more with these settings (a finer
     mesh) leaks less.
 """
-import argparse
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_test import read_csv, run_scene  # noqa: E402
+from scene_test import read_csv, run_scene, scene_arguments  # noqa: E402
 
 
 def duct_flux(a, length, mu, dp):
@@ -43,14 +42,7 @@ def run(a, tag, extra):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--exe", required=True)
-    p.add_argument("--mpiexec", default="mpirun")
-    p.add_argument("--np", type=int, default=1)
-    p.add_argument("--prm", required=True)
-    p.add_argument("--set", action="append", default=[])
-    p.add_argument("--output-dir", required=True)
+    p = scene_arguments(__doc__)
     p.add_argument("--side", type=float, default=1.0)
     p.add_argument("--length", type=float, default=2.1)
     p.add_argument("--viscosity", type=float, default=0.1)

@@ -12,23 +12,16 @@ the time step 0.02 / 2^r, and at time --time compares
 Every error must decrease from level to level with an observed order of at
 least --min-order (a pressure jump smeared over a band of cells limits the
 immersed method to about h^(1/2) in these norms)."""
-import argparse
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_test import read_csv, run_scene  # noqa: E402
+from scene_test import read_csv, run_scene, scene_arguments  # noqa: E402
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--exe", required=True)
-    p.add_argument("--mpiexec", default="mpirun")
-    p.add_argument("--np", type=int, default=1)
-    p.add_argument("--prm", required=True)
-    p.add_argument("--output-dir", required=True)
+    p = scene_arguments(__doc__)
     p.add_argument("--levels", type=int, default=2)
     p.add_argument("--time", type=float, default=0.24)
     p.add_argument("--min-order", type=float, default=0.4)
@@ -38,7 +31,7 @@ def main():
     errors = []
     for r in range(a.levels):
         out = os.path.join(a.output_dir, "level%d" % r)
-        sets = ["Geometry/Global refinement=%d" % r,
+        sets = a.set + ["Geometry/Global refinement=%d" % r,
                 "Shell/Geometry/Subdivisions=%d" % (8 * 2 ** r),
                 "Time/Time step=%.17g" % (0.02 / 2 ** r)]
         rc = run_scene(a.exe, a.prm, sets, out, a.np, a.mpiexec)

@@ -11,25 +11,17 @@ functionals.csv split into quarters Q1..Q4 of the run:
     in Q1 (taken about each quarter's own mean), and for each --bounded
     COLUMN, max_Q4 |v| <= max_Q1..Q3 |v| (1 + --slack).
 """
-import argparse
 import json
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_test import read_csv, run_scene  # noqa: E402
+from scene_test import read_csv, run_scene, scene_arguments  # noqa: E402
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--exe", required=True)
-    p.add_argument("--mpiexec", default="mpirun")
-    p.add_argument("--np", type=int, default=1)
-    p.add_argument("--prm", required=True)
-    p.add_argument("--set", action="append", default=[])
-    p.add_argument("--output-dir", required=True)
+    p = scene_arguments(__doc__)
     p.add_argument("--steps", type=int, required=True)
     p.add_argument("--drift", type=float, default=0.1)
     p.add_argument("--no-growth", action="append", default=[])

@@ -80,13 +80,14 @@ namespace valvefsi
 
     /**
      * The factor s > 0 on tau_M on @p cell (Hsu et al. 2015, Eq. (15):
-     * 1/sqrt(s_shell) in a band around an immersed shell); the assembler multiplies
-     * the factors of all terms with the Fluid/Stabilization/Scaling
+     * 1/sqrt(s_shell) in a band around an immersed shell); the assembler
+     * multiplies the factors of all terms with the Fluid/Stabilization/Scaling
      * expression. Asked for every locally owned fluid cell.
      */
     virtual double
-    tau_m_scaling(const typename dealii::Triangulation<dim>::active_cell_iterator
-                    &cell) const
+    tau_m_scaling(
+      const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
+      const
     {
       (void)cell;
       return 1.0;

@@ -21,8 +21,8 @@ namespace valvefsi
     double tangential_penalty = 2e2; ///< tau_TAN
     double normal_penalty     = 2e3; ///< tau_NOR
     bool   multiplier         = true;
-    double relaxation         = 0; ///< r: lambda <- (lambda + ...)/(1 + r)
-    double tau_m_scaling      = 1e6; ///< s_shell
+    double relaxation         = 0;    ///< r: lambda <- (lambda + ...)/(1 + r)
+    double tau_m_scaling      = 1e6;  ///< s_shell
     double band_width         = 0.75; ///< in cell diameters
     double location_tolerance = 1e-6;
     bool   incremental        = true;
@@ -119,8 +119,9 @@ namespace valvefsi
     acts_on(const typename dealii::Triangulation<dim>::active_cell_iterator
               &cell) const override;
     double
-    tau_m_scaling(const typename dealii::Triangulation<dim>::active_cell_iterator
-                    &cell) const override;
+    tau_m_scaling(
+      const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
+      const override;
     void
     add_cell(const typename FluidCellTerms<dim>::Cell &cell,
              const bool                                with_matrix,
@@ -163,10 +164,10 @@ namespace valvefsi
     void
     check_placement();
 
-    const SceneContext<dim>    &context;
-    ImmersedCouplingParameters  params;
-    ImmersedFluid<dim>         *fluid   = nullptr;
-    ImmersedSurface            *surface = nullptr;
+    const SceneContext<dim>                    &context;
+    ImmersedCouplingParameters                  params;
+    ImmersedFluid<dim>                         *fluid   = nullptr;
+    ImmersedSurface                            *surface = nullptr;
     std::unique_ptr<dealii::FE_Q<dim>>          scalar_fe;
     std::unique_ptr<ImmersedPointLocation<dim>> location;
 
@@ -178,7 +179,7 @@ namespace valvefsi
     std::vector<double> shape;
     /// factor on tau_M per active cell (1 away from the shell)
     std::vector<float> band;
-    unsigned long       surface_version = ~0UL, mesh_version = ~0UL;
+    unsigned long      surface_version = ~0UL, mesh_version = ~0UL;
 
     /// measures of the last pass / step
     double violation_rms = 0, violation_max = 0;
@@ -187,7 +188,7 @@ namespace valvefsi
     dealii::Tensor<1, 3> fluid_force, shell_force;
     unsigned int         band_cells = 0;
 
-    double location_time = 0, load_time = 0, multiplier_time = 0;
+    double         location_time = 0, load_time = 0, multiplier_time = 0;
     mutable double fluid_terms_time = 0;
   };
 } // namespace valvefsi

@@ -118,8 +118,9 @@ namespace valvefsi
 
     /// CRS arrays from (active cell index, point, reference point) triples.
     void
-    build(std::vector<std::tuple<unsigned int, unsigned int, dealii::Point<dim>>>
-            &entries);
+    build(
+      std::vector<std::tuple<unsigned int, unsigned int, dealii::Point<dim>>>
+        &entries);
 
     const dealii::Triangulation<dim> &triangulation;
     const MPI_Comm                    comm;

@@ -138,11 +138,11 @@ namespace valvefsi
     const ConformingWall<dim>                  *wall       = nullptr;
     /// extra cell terms found in connect() (the immersed coupling)
     std::vector<const FluidCellTerms<dim> *> cell_terms;
-    FluidGeometry<dim>                          geometry;
-    std::vector<std::string>                    condition_names;
-    std::unique_ptr<FluidSolver<dim>>           solver;
-    std::unique_ptr<FluidFunctionals<dim>>      functional_evaluator;
-    std::unique_ptr<FieldOutput<dim>>           output;
+    FluidGeometry<dim>                       geometry;
+    std::vector<std::string>                 condition_names;
+    std::unique_ptr<FluidSolver<dim>>        solver;
+    std::unique_ptr<FluidFunctionals<dim>>   functional_evaluator;
+    std::unique_ptr<FieldOutput<dim>>        output;
   };
 } // namespace valvefsi
 

@@ -43,27 +43,27 @@ namespace valvefsi
       adaptive
     };
 
-    Solver         solver              = Solver::gmres;
-    Preconditioner preconditioner      = Preconditioner::ilu;
+    Solver         solver         = Solver::gmres;
+    Preconditioner preconditioner = Preconditioner::ilu;
     /// the .prm said 'auto' (a component may refine the rule in connect())
-    bool automatic_preconditioner = false;
-    double         relative_tolerance  = 1e-4;
-    bool           adaptive_tolerance  = true;
-    double         initial_tolerance   = 1e-2;
-    double         absolute_tolerance  = 1e-13;
-    unsigned int   max_iterations      = 1000;
-    unsigned int   restart             = 200;
-    unsigned int   ilu_fill            = 1;
-    unsigned int   ilu_overlap         = 0;
-    double         ilu_athresh         = 0;
-    double         ilu_rthresh         = 1;
-    unsigned int   amg_smoother_sweeps = 1;
-    std::string    amg_smoother        = "ILU";
-    double         amg_threshold       = 0.05;
-    bool           amg_w_cycle         = false;
-    std::string    direct_solver       = "Amesos_Mumps";
-    Rebuild        rebuild             = Rebuild::adaptive;
-    unsigned int   rebuild_iterations  = 50;
+    bool         automatic_preconditioner = false;
+    double       relative_tolerance       = 1e-4;
+    bool         adaptive_tolerance       = true;
+    double       initial_tolerance        = 1e-2;
+    double       absolute_tolerance       = 1e-13;
+    unsigned int max_iterations           = 1000;
+    unsigned int restart                  = 200;
+    unsigned int ilu_fill                 = 1;
+    unsigned int ilu_overlap              = 0;
+    double       ilu_athresh              = 0;
+    double       ilu_rthresh              = 1;
+    unsigned int amg_smoother_sweeps      = 1;
+    std::string  amg_smoother             = "ILU";
+    double       amg_threshold            = 0.05;
+    bool         amg_w_cycle              = false;
+    std::string  direct_solver            = "Amesos_Mumps";
+    Rebuild      rebuild                  = Rebuild::adaptive;
+    unsigned int rebuild_iterations       = 50;
 
     /// @p default_solver: the default of Solver (gmres or direct).
     static void

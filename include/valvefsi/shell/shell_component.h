@@ -179,8 +179,8 @@ namespace valvefsi
 
       /// the immersed coupling's load (empty: none) and the step of the
       /// coupling (the last predicted)
-      Load                 immersed_load;
-      TimeStepInfo         coupling_step;
+      Load          immersed_load;
+      TimeStepInfo  coupling_step;
       bool          has_coupling_step = false;
       unsigned long version           = 0;
 
