@@ -94,3 +94,27 @@ valvefsi_test(NAME immersed/closed-plate-two-patches LABEL quick COMMAND
   --column "Q(outlet):1e-6" --column "p(up):1e-8"
   --column "immersed multiplier mean:1e-8" --column "immersed force balance:1"
   --floor 1e-3)
+
+# --- A flexible flap: immersed shell against the boundary-fitted solid ----
+# The flap of tests/prm/flap-channel-flow.prm (clamped on the channel wall,
+# bent by the flow, tip deflection 6 % of its length) as an immersed
+# Kirchhoff-Love shell and as a conforming thin solid of the wall module:
+# the steady tip displacements agree within 10 % on the coarse mesh
+# (h = 0.1, Q2 fluid; measured 0.03253 against 0.03008 at t = 3, 8.1 %)
+# and within 5 % on the finer one (h = 0.05, long; measured 0.030051
+# against 0.029616 at t = 4, 1.5 %; the conforming tip moves by 1.6 %
+# between h = 0.1 and 0.05).
+valvefsi_test(NAME immersed/flap-vs-conforming LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/flap_compare.py --exe ${EXE}
+  --a-prm ${CMAKE_CURRENT_SOURCE_DIR}/prm/flap-channel-immersed.prm
+  --b-prm ${CMAKE_CURRENT_SOURCE_DIR}/prm/flap-channel-conforming.prm
+  --a-column tip_uz --b-column "uz(tip)"
+  --output-dir ${OUT}/immersed-flap --tolerance 0.1 --settle 0.02)
+valvefsi_test(NAME immersed/flap-vs-conforming-fine LABEL long COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/flap_compare.py --exe ${EXE}
+  --a-prm ${CMAKE_CURRENT_SOURCE_DIR}/prm/flap-channel-immersed.prm
+  --b-prm ${CMAKE_CURRENT_SOURCE_DIR}/prm/flap-channel-conforming.prm
+  --a-column tip_uz --b-column "uz(tip)"
+  --set "Geometry/Generator arguments=1, 0.1, 1, 2, 0.5, 0.04, 0.05"
+  --set "Shell/Geometry/Subdivisions=32, 2" --set "Time/End time=4"
+  --output-dir ${OUT}/immersed-flap-fine --tolerance 0.05 --settle 0.02)
