@@ -9,11 +9,34 @@
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/core/input_file.h>
 
+#include <cstdlib>
 #include <iostream>
+
+namespace
+{
+  /**
+   * A process started without mpirun is an Open MPI singleton. Its default
+   * start (a private runtime daemon and the UCX point-to-point layer) costs
+   * 0.38 s, ten times the rest of MPI_Init; a singleton talks to nobody, so
+   * it starts isolated with the ob1 layer (0.04 s). Runs under mpirun and
+   * values the user set are left alone.
+   */
+  void
+  prepare_singleton_start()
+  {
+    for (const char *launched :
+         {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"})
+      if (std::getenv(launched) != nullptr)
+        return;
+    setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
+    setenv("OMPI_MCA_pml", "ob1", 0);
+  }
+} // namespace
 
 int
 main(int argc, char **argv)
 {
+  prepare_singleton_start();
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   dealii::deal_II_exceptions::disable_abort_on_exception();
   const bool root =

@@ -46,6 +46,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cardiovascular.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/wall.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/shell.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/coupling.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/solvers.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/golden.cmake)
 
 # The layering of doc/design.md: no forbidden #include edge between folders,

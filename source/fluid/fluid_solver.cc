@@ -260,6 +260,7 @@ namespace valvefsi
     dealii::DoFTools::extract_constant_modes(
       dofs, dealii::ComponentMask(dim + 1, true), modes);
     solver.set_constant_modes(modes, params.degree > 1);
+    solver.set_blocks(owned, owned_pressure, comm);
   }
 
 

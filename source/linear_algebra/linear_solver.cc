@@ -25,7 +25,7 @@ namespace valvefsi
     prm.declare_entry(
       "Preconditioner",
       "auto",
-      Selection("auto|ilu|amg|lu"),
+      Selection("auto|ilu|amg|lu|block"),
       "Preconditioner of GMRES on the component's monolithic matrix: 'auto' "
       "is 'amg' for transient and 'ilu' for steady problems, the same rule "
       "for every component (the fluid's monolithic AMG does not converge for "
@@ -33,7 +33,10 @@ namespace valvefsi
       "immersed shell (nor for the reduced tau_M near the shell), 'ilu' "
       "(Ifpack ILU(k), additive Schwarz over ranks), 'amg' (ML algebraic "
       "multigrid with the constant modes of all components), 'lu' (sparse LU "
-      "of the matrix it was built from, reused while it pays).");
+      "of the matrix it was built from, reused while it pays), 'block' "
+      "(fluid: block upper-triangular, one AMG cycle on the velocity block "
+      "and one on the SIMPLE Schur complement of the pressure, see "
+      "Block velocity preconditioner and Schur complement).");
     prm.declare_entry("Relative tolerance",
                       "1e-4",
                       Double(0, 1),
@@ -90,6 +93,28 @@ namespace valvefsi
                       "Amesos_Mumps",
                       Selection("Amesos_Mumps|Amesos_Klu"),
                       "Amesos package for 'direct' and 'lu'.");
+    prm.declare_entry("Block velocity preconditioner",
+                      "ilu",
+                      Selection("amg|ilu"),
+                      "'block': the velocity block's preconditioner, ILU (with "
+                      "the ILU entries) or ML AMG (with the AMG entries). ILU "
+                      "by measurement: the grad-div stabilization couples the "
+                      "velocity components, and one AMG cycle needs 2-10x the "
+                      "GMRES iterations (doc/benchmarks/solvers.md).");
+    prm.declare_entry(
+      "Schur complement",
+      "compact SIMPLE",
+      Selection("compact SIMPLE|SIMPLE"),
+      "'block': approximation of the pressure Schur complement, "
+      "S = D - C diag(A)^{-1} B (D the pressure stabilization block); "
+      "'compact SIMPLE' keeps it on the pattern of D and adds the rest of "
+      "each row to the diagonal (for Q2 in 3D a sixth of the entries of "
+      "'SIMPLE').");
+    prm.declare_entry("Schur smoother",
+                      "symmetric Gauss-Seidel",
+                      Selection("ILU|Gauss-Seidel|symmetric Gauss-Seidel|"
+                                "Jacobi|Chebyshev"),
+                      "'block': ML smoother of the Schur complement's AMG.");
     prm.declare_entry(
       "Rebuild preconditioner",
       "adaptive",
@@ -114,7 +139,8 @@ namespace valvefsi
       {"auto", Preconditioner::automatic},
       {"ilu", Preconditioner::ilu},
       {"amg", Preconditioner::amg},
-      {"lu", Preconditioner::lu}};
+      {"lu", Preconditioner::lu},
+      {"block", Preconditioner::block}};
     static const std::map<std::string, Rebuild> rebuilds = {
       {"always", Rebuild::always},
       {"every step", Rebuild::every_step},
@@ -139,6 +165,9 @@ namespace valvefsi
     amg_threshold       = prm.get_double("AMG aggregation threshold");
     amg_w_cycle         = prm.get_bool("AMG W-cycle");
     direct_solver       = prm.get("Direct solver");
+    block_velocity_ilu  = prm.get("Block velocity preconditioner") == "ilu";
+    compact_schur       = prm.get("Schur complement") == "compact SIMPLE";
+    schur_smoother      = prm.get("Schur smoother");
     rebuild             = rebuilds.at(prm.get("Rebuild preconditioner"));
     rebuild_iterations  = prm.get_integer("Rebuild iterations");
     prm.leave_subsection();
@@ -170,6 +199,8 @@ namespace valvefsi
           return "amg";
         case Preconditioner::lu:
           return "lu";
+        case Preconditioner::block:
+          return "block";
       }
     return "?";
   }
@@ -307,10 +338,25 @@ namespace valvefsi
 
 
   void
+  LinearSolver::set_blocks(const dealii::IndexSet &owned,
+                           const dealii::IndexSet &second,
+                           const MPI_Comm          comm)
+  {
+    block_owned  = owned;
+    block_second = second;
+    block_comm   = comm;
+    block.reset();
+  }
+
+
+
+  void
   LinearSolver::invalidate()
   {
     valid = false;
     preconditioner.reset();
+    block.reset();
+    active = nullptr;
   }
 
 
@@ -325,6 +371,52 @@ namespace valvefsi
            dealii::ExcMessage("Preconditioner 'auto' must be resolved by "
                               "LinearSolverParameters::resolve()."));
     using Preconditioner = LinearSolverParameters::Preconditioner;
+    if (params.preconditioner == Preconditioner::block)
+      {
+        AssertThrow(block_comm != MPI_COMM_NULL,
+                    dealii::ExcMessage(
+                      "Preconditioner 'block' needs a velocity-pressure "
+                      "system; this component has one block (use ilu or "
+                      "amg)."));
+        if (block == nullptr)
+          block = std::make_unique<BlockTriangularPreconditioner>(block_owned,
+                                                                  block_second,
+                                                                  block_comm);
+        BlockTriangularPreconditioner::AdditionalData data;
+        auto                                         &v = data.velocity;
+        v.elliptic                                      = false;
+        v.higher_order_elements                         = higher_order;
+        v.n_cycles                                      = 1;
+        v.w_cycle                                       = params.amg_w_cycle;
+        v.aggregation_threshold                         = params.amg_threshold;
+        v.smoother_sweeps  = params.amg_smoother_sweeps;
+        v.smoother_overlap = 0;
+        v.smoother_type    = params.amg_smoother.c_str();
+        v.coarse_type      = "Amesos-KLU";
+        data.velocity_ilu  = params.block_velocity_ilu;
+        data.velocity_ilu_data =
+          dealii::TrilinosWrappers::PreconditionILU::AdditionalData(
+            params.ilu_fill,
+            params.ilu_athresh,
+            params.ilu_rthresh,
+            params.ilu_overlap);
+        auto &s                 = data.schur;
+        s.elliptic              = true;
+        s.higher_order_elements = higher_order;
+        s.n_cycles              = 1;
+        s.aggregation_threshold = params.amg_threshold;
+        s.smoother_sweeps       = params.amg_smoother_sweeps;
+        s.smoother_overlap      = 0;
+        s.smoother_type         = params.schur_smoother.c_str();
+        s.coarse_type           = "Amesos-KLU";
+        data.compact_schur      = params.compact_schur;
+        data.constant_modes     = constant_modes;
+        block->initialize(A, data);
+        active = block.get();
+        valid  = true;
+        setup_time += timer.wall_time();
+        return;
+      }
     if (params.preconditioner == Preconditioner::ilu)
       {
         auto p = std::make_unique<dealii::TrilinosWrappers::PreconditionILU>();
@@ -357,7 +449,8 @@ namespace valvefsi
     else
       preconditioner =
         std::make_unique<PreconditionLU>(A, params.direct_solver);
-    valid = true;
+    active = preconditioner.get();
+    valid  = true;
     setup_time += timer.wall_time();
   }
 
@@ -396,12 +489,12 @@ namespace valvefsi
     try
       {
         if (low_rank.empty())
-          gmres.solve(A, x, b, *preconditioner);
+          gmres.solve(A, x, b, *active);
         else
           {
             const LowRankOperator op{A, low_rank};
             const WoodburyInverse<dealii::TrilinosWrappers::PreconditionBase>
-              prec(*preconditioner, low_rank);
+              prec(*active, low_rank);
             gmres.solve(op, x, b, prec);
           }
         result.converged = true;

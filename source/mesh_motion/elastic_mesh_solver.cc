@@ -64,7 +64,8 @@ namespace valvefsi
         dof_handler, hanging, true, owned, relevant, comm);
     full_matrix.reinit(owned, owned, dsp, comm);
     matrix.reinit(owned, owned, dsp, comm);
-    reinit_owned_vectors({&rhs, &increment}, owned, comm);
+    reinit_owned_vectors({&rhs, &increment, &guess}, owned, comm);
+    have_guess = false;
 
     hanging_constraints     = &hanging;
     homogeneous_constraints = &homogeneous;
@@ -282,7 +283,15 @@ namespace valvefsi
                                       false,
                                       false);
         dealii::SolverCG<dealii::TrilinosWrappers::MPI::Vector> cg(control);
-        increment = 0;
+        // The last solution as the initial guess: the response to the
+        // boundary data changes little from one step (or pass) to the next.
+        if (have_guess)
+          {
+            increment = guess;
+            homogeneous.set_zero(increment);
+          }
+        else
+          increment = 0;
         try
           {
             cg.solve(matrix, increment, rhs, amg);
@@ -296,6 +305,8 @@ namespace valvefsi
           }
         its = control.last_step();
         homogeneous.set_zero(increment);
+        guess      = increment;
+        have_guess = true;
         x += increment;
       }
     if (base != nullptr)

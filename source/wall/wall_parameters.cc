@@ -200,6 +200,12 @@ namespace valvefsi
     fixed_region         = prm.get("Fixed region");
     newton.parse_parameters(prm);
     linear.parse_parameters(prm, steady);
+    check_input(linear.preconditioner !=
+                  LinearSolverParameters::Preconditioner::block,
+                "Wall/Linear solver",
+                "Preconditioner",
+                "'block' splits a velocity-pressure system; the wall's "
+                "displacement system has one block (use ilu, amg or lu).");
     boundaries = BoundaryDisplacementParameters::parse_boundary_subsections(
       prm, names, boundary_choices());
     prm.leave_subsection();

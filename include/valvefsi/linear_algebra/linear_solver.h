@@ -7,6 +7,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <valvefsi/linear_algebra/block_preconditioner.h>
 #include <valvefsi/linear_algebra/newton_problem.h>
 
 #include <memory>
@@ -34,7 +35,8 @@ namespace valvefsi
       automatic, ///< 'auto': resolved by resolve() before any solve
       ilu,
       amg,
-      lu
+      lu,
+      block ///< BlockTriangularPreconditioner (velocity, pressure)
     };
     enum class Rebuild
     {
@@ -62,6 +64,9 @@ namespace valvefsi
     double       amg_threshold            = 0.05;
     bool         amg_w_cycle              = false;
     std::string  direct_solver            = "Amesos_Mumps";
+    bool         block_velocity_ilu       = true;
+    bool         compact_schur            = true;
+    std::string  schur_smoother           = "symmetric Gauss-Seidel";
     Rebuild      rebuild                  = Rebuild::adaptive;
     unsigned int rebuild_iterations       = 50;
 
@@ -125,6 +130,16 @@ namespace valvefsi
     set_constant_modes(const std::vector<std::vector<bool>> &modes,
                        const bool                            higher_order);
 
+    /**
+     * The two blocks of 'block' (before the first solve): @p owned, the
+     * locally owned unknowns, and @p second those of block 1 (the
+     * pressure). A solver without them refuses 'block'.
+     */
+    void
+    set_blocks(const dealii::IndexSet &owned,
+               const dealii::IndexSet &second,
+               const MPI_Comm          comm);
+
     /// Forget the preconditioner (e.g. after the matrix pattern changed).
     void
     invalidate();
@@ -177,11 +192,16 @@ namespace valvefsi
     bool                           higher_order = false;
 
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionBase> preconditioner;
-    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect>     direct;
-    bool                                                        valid = false;
-    unsigned int last_iterations                                      = 0;
-    bool         last_failed                                          = false;
-    double       relative_tolerance = 1e-4; ///< of the current solve
+    /// 'block': kept over rebuilds (its copy plan outlives a matrix)
+    std::unique_ptr<BlockTriangularPreconditioner>    block;
+    const dealii::TrilinosWrappers::PreconditionBase *active = nullptr;
+    dealii::IndexSet                                  block_owned, block_second;
+    MPI_Comm block_comm = MPI_COMM_NULL;
+    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct;
+    bool                                                    valid = false;
+    unsigned int                                            last_iterations = 0;
+    bool                                                    last_failed = false;
+    double relative_tolerance = 1e-4; ///< of the current solve
   };
 } // namespace valvefsi
 
