@@ -64,8 +64,7 @@ namespace valvefsi
         dof_handler, hanging, true, owned, relevant, comm);
     full_matrix.reinit(owned, owned, dsp, comm);
     matrix.reinit(owned, owned, dsp, comm);
-    reinit_owned_vectors({&rhs, &increment, &guess}, owned, comm);
-    have_guess = false;
+    reinit_owned_vectors({&rhs, &increment}, owned, comm);
 
     hanging_constraints     = &hanging;
     homogeneous_constraints = &homogeneous;
@@ -283,15 +282,7 @@ namespace valvefsi
                                       false,
                                       false);
         dealii::SolverCG<dealii::TrilinosWrappers::MPI::Vector> cg(control);
-        // The last solution as the initial guess: the response to the
-        // boundary data changes little from one step (or pass) to the next.
-        if (have_guess)
-          {
-            increment = guess;
-            homogeneous.set_zero(increment);
-          }
-        else
-          increment = 0;
+        increment = 0;
         try
           {
             cg.solve(matrix, increment, rhs, amg);
@@ -305,8 +296,6 @@ namespace valvefsi
           }
         its = control.last_step();
         homogeneous.set_zero(increment);
-        guess      = increment;
-        have_guess = true;
         x += increment;
       }
     if (base != nullptr)

@@ -150,9 +150,6 @@ namespace valvefsi
     dealii::TrilinosWrappers::PreconditionAMG amg;
     dealii::TrilinosWrappers::MPI::Vector     rhs;
     dealii::TrilinosWrappers::MPI::Vector     increment;
-    /// the last increment, the initial guess of the next solve
-    dealii::TrilinosWrappers::MPI::Vector guess;
-    bool                                  have_guess = false;
   };
 } // namespace valvefsi
 
