@@ -209,6 +209,38 @@ namespace valvefsi
 
   namespace
   {
+    /// ML settings of the .prm (one cycle, KLU on the coarsest level).
+    dealii::TrilinosWrappers::PreconditionAMG::AdditionalData
+    amg_data(const LinearSolverParameters &params,
+             const bool                    higher_order,
+             const bool                    elliptic,
+             const std::string            &smoother)
+    {
+      dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
+      data.elliptic              = elliptic;
+      data.higher_order_elements = higher_order;
+      data.n_cycles              = 1;
+      data.w_cycle               = params.amg_w_cycle;
+      data.aggregation_threshold = params.amg_threshold;
+      data.smoother_sweeps       = params.amg_smoother_sweeps;
+      data.smoother_overlap      = 0;
+      data.smoother_type         = smoother.c_str();
+      data.coarse_type           = "Amesos-KLU";
+      data.output_details        = false;
+      return data;
+    }
+
+    /// Ifpack ILU(k) settings of the .prm.
+    dealii::TrilinosWrappers::PreconditionILU::AdditionalData
+    ilu_data(const LinearSolverParameters &params)
+    {
+      return dealii::TrilinosWrappers::PreconditionILU::AdditionalData(
+        params.ilu_fill,
+        params.ilu_athresh,
+        params.ilu_rthresh,
+        params.ilu_overlap);
+    }
+
     /// Sparse LU of a (possibly older) Jacobian used as preconditioner.
     class PreconditionLU : public dealii::TrilinosWrappers::PreconditionBase
     {
@@ -383,34 +415,14 @@ namespace valvefsi
                                                                   block_second,
                                                                   block_comm);
         BlockTriangularPreconditioner::AdditionalData data;
-        auto                                         &v = data.velocity;
-        v.elliptic                                      = false;
-        v.higher_order_elements                         = higher_order;
-        v.n_cycles                                      = 1;
-        v.w_cycle                                       = params.amg_w_cycle;
-        v.aggregation_threshold                         = params.amg_threshold;
-        v.smoother_sweeps  = params.amg_smoother_sweeps;
-        v.smoother_overlap = 0;
-        v.smoother_type    = params.amg_smoother.c_str();
-        v.coarse_type      = "Amesos-KLU";
-        data.velocity_ilu  = params.block_velocity_ilu;
-        data.velocity_ilu_data =
-          dealii::TrilinosWrappers::PreconditionILU::AdditionalData(
-            params.ilu_fill,
-            params.ilu_athresh,
-            params.ilu_rthresh,
-            params.ilu_overlap);
-        auto &s                 = data.schur;
-        s.elliptic              = true;
-        s.higher_order_elements = higher_order;
-        s.n_cycles              = 1;
-        s.aggregation_threshold = params.amg_threshold;
-        s.smoother_sweeps       = params.amg_smoother_sweeps;
-        s.smoother_overlap      = 0;
-        s.smoother_type         = params.schur_smoother.c_str();
-        s.coarse_type           = "Amesos-KLU";
-        data.compact_schur      = params.compact_schur;
-        data.constant_modes     = constant_modes;
+        data.velocity =
+          amg_data(params, higher_order, false, params.amg_smoother);
+        data.velocity_ilu      = params.block_velocity_ilu;
+        data.velocity_ilu_data = ilu_data(params);
+        data.schur =
+          amg_data(params, higher_order, true, params.schur_smoother);
+        data.compact_schur  = params.compact_schur;
+        data.constant_modes = constant_modes;
         block->initialize(A, data);
         active = block.get();
         valid  = true;
@@ -420,29 +432,14 @@ namespace valvefsi
     if (params.preconditioner == Preconditioner::ilu)
       {
         auto p = std::make_unique<dealii::TrilinosWrappers::PreconditionILU>();
-        p->initialize(A,
-                      dealii::TrilinosWrappers::PreconditionILU::AdditionalData(
-                        params.ilu_fill,
-                        params.ilu_athresh,
-                        params.ilu_rthresh,
-                        params.ilu_overlap));
+        p->initialize(A, ilu_data(params));
         preconditioner = std::move(p);
       }
     else if (params.preconditioner == Preconditioner::amg)
       {
         auto p = std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
-        dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
-        data.elliptic              = false;
-        data.higher_order_elements = higher_order;
-        data.n_cycles              = 1;
-        data.w_cycle               = params.amg_w_cycle;
-        data.aggregation_threshold = params.amg_threshold;
-        data.constant_modes        = constant_modes;
-        data.smoother_sweeps       = params.amg_smoother_sweeps;
-        data.smoother_overlap      = 0;
-        data.smoother_type         = params.amg_smoother.c_str();
-        data.coarse_type           = "Amesos-KLU";
-        data.output_details        = false;
+        auto data = amg_data(params, higher_order, false, params.amg_smoother);
+        data.constant_modes = constant_modes;
         p->initialize(A, data);
         preconditioner = std::move(p);
       }
