@@ -39,6 +39,7 @@ CONFIGS = {
 }
 # FEATFLOW reference (Schaefer & Turek 1996; REFERENCES.md)
 CD_REF = 5.57953523384
+skipped = []
 R, RHO, MU, T, P0, P1 = 0.5, 1.0, 0.1, 1.0, 2.0, 8.0
 
 
@@ -102,6 +103,10 @@ def dfg(quick):
     rows = []
     for ref in ([1, 2] if quick else [1, 2, 3]):
         for cfg in ("auto (monolithic)", "block, velocity ILU", "block, velocity AMG"):
+            if ref == 3 and cfg.endswith("AMG"):
+                # Newton does not converge (GMRES at its limit): more than 7 min
+                skipped.append("DFG 2D-1 ref 3 with " + cfg)
+                continue
             sets = ["Geometry/Global refinement=%d" % ref] + CONFIGS[cfg]
             info, csv_rows = median_run(
                 os.path.join(PRM, "dfg-2d-1.prm"), sets,
@@ -120,7 +125,9 @@ def womersley(quick):
     for ref, steps in ([(0, 8), (1, 8)] if quick else [(0, 8), (1, 8), (2, 2)]):
         for cfg in ("auto (monolithic)", "block, velocity ILU", "block, velocity AMG"):
             if ref == 2 and cfg.endswith("AMG"):
-                continue  # 100+ iterations per Newton step at this size
+                # 100+ GMRES iterations per Newton step (107 measured by hand)
+                skipped.append("Womersley ref 2 with " + cfg)
+                continue
             sets = ["Geometry/Global refinement=%d" % ref, "Time/Time step=0.0125",
                     "Time/End time=%g" % (steps * 0.0125),
                     "Fluid/Initial conditions/Velocity=0; 0; " + horner(u, s2),
@@ -197,6 +204,10 @@ def main():
            "column is |c_D - c_D,ref| / c_D,ref (FEATFLOW 5.57953523384) and "
            "max |Q - Q_exact| / max |Q_exact| over the steps.\n\n")
     md += bc.table(head, p_rows) + "\n"
+    if skipped:
+        md += ("Left out: " + "; ".join(skipped) + " (one AMG cycle on the velocity block does "
+               "not converge there: more than 7 min without a converged Newton step on DFG, "
+               "100+ GMRES iterations per Newton step on Womersley).\n\n")
     md += "## Mesh motion (pulsing pipe, Q2, elastic, CG + AMG)\n\n"
     md += bc.table(["CG tolerance", "mesh DoFs", "fluid DoFs", "steps", "motion [s/step]",
                     "fluid assembly + solve [s/step]", "motion / fluid", "min J (last)",
