@@ -108,10 +108,7 @@ namespace valvefsi
         for (unsigned int c = 0; c < 2; ++c)
           blocks[b][c] =
             std::make_unique<Epetra_CrsMatrix>(Copy, *maps[b], 0, false);
-    else
-      for (auto &row : blocks)
-        for (auto &b : row)
-          b->PutScalar(0.0);
+    // (a rebuild replaces every entry: each is one entry of a monolithic row)
 
     std::array<std::vector<double>, 2> values;
     std::array<std::vector<int>, 2>    indices;

@@ -7,26 +7,19 @@ solid, column --b-column), both to steady state. Checks
     each run vary by less than --settle of their last value;
   * |A - B| <= --tolerance |B| at the last row.
 """
-import argparse
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_test import read_csv, run_scene  # noqa: E402
+from scene_test import read_csv, run_scene, scene_arguments  # noqa: E402
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--exe", required=True)
-    p.add_argument("--mpiexec", default="mpirun")
-    p.add_argument("--np", type=int, default=1)
+    p = scene_arguments(__doc__, prm=False)
     p.add_argument("--a-prm", required=True)
     p.add_argument("--b-prm", required=True)
     p.add_argument("--a-column", required=True)
     p.add_argument("--b-column", required=True)
-    p.add_argument("--set", action="append", default=[])
-    p.add_argument("--output-dir", required=True)
     p.add_argument("--tolerance", type=float, required=True)
     p.add_argument("--settle", type=float, default=0.01)
     p.add_argument("--settle-rows", type=int, default=10)

@@ -238,14 +238,16 @@ def check_constant(rows, spec):
     return ok
 
 
-def scene_arguments(doc):
-    """The options every scene-running test tool takes."""
+def scene_arguments(doc, prm=True):
+    """The options every scene-running test tool takes (without --prm for
+    a tool that runs two scenes)."""
     p = argparse.ArgumentParser(description=doc,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--exe", required=True)
     p.add_argument("--mpiexec", default="mpirun")
     p.add_argument("--np", type=int, default=1)
-    p.add_argument("--prm", required=True)
+    if prm:
+        p.add_argument("--prm", required=True)
     p.add_argument("--set", action="append", default=[])
     p.add_argument("--output-dir", required=True)
     return p
