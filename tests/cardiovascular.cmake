@@ -227,3 +227,25 @@ valvefsi_test(NAME outflow/rcr-time-order LABEL quick COMMAND
   --prm ${TPRM}/pipe-outflow.prm --output-dir ${OUT}/outflow-rcr-order
   --model rcr --pc0 5000 --pd 1000 --capacitor --discrete-flow-rate
   --time-steps 0.008 0.004 0.002 --min-order 1.8 --max-newton 8)
+# The mesh-motion CG starts from the projection onto the previous solutions
+# (Mesh motion/Projection vectors): the pulsing wall's displacement is one
+# shape times a function of time, so after the first solve the projection
+# is the solution. Same functionals as the zero initial guess to far below
+# the Newton tolerance, with at most a fifth of the CG iterations.
+valvefsi_test(NAME mesh/pipe-wall-motion-projection LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --prm ${TPRM}/pipe-wall-motion.prm --set "Time/End time=0.25"
+  --a-set "Mesh motion/Projection vectors=0"
+  --b-set "Mesh motion/Projection vectors=8"
+  --output-dir ${OUT}/pipe-wall-motion-projection --all 1e-8 --floor 1e-3
+  --counter "mesh motion CG iterations:0.2")
+# A mesh motion whose boundaries do not move solves nothing, and the fluid
+# takes its fixed-mesh path: the same flow rates as the scene without mesh
+# motion, to round-off.
+valvefsi_test(NAME mesh/static-mesh-motion LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --prm ${TPRM}/pipe-wall-motion.prm --set "Time/End time=0.05"
+  --a-set "Mesh motion/Boundary conditions/wall/Type=fixed"
+  --b-set "Scene/Components=fluid"
+  --output-dir ${OUT}/static-mesh-motion
+  --column "Q(inflow):1e-12" --column "Q(outflow):1e-12" --floor 1e-3)

@@ -11,7 +11,9 @@
    complement with AMG) on the steady DFG 2D-1 over three refinements and on
    Womersley 3D Q2 (from the exact periodic state) over three refinements.
 3. Mesh motion: its share of the fluid's assembly and solve in the pulsing
-   pipe at two CG tolerances.
+   pipe, with the previous defaults (zero initial guess, CG to 1e-10, and
+   1e-6) against the current ones (projection onto previous solutions,
+   constraints built once, tolerance from the fluid).
 
 Writes doc/benchmarks/solvers.md.
 
@@ -159,21 +161,34 @@ def row(case, cfg, info, err, what):
 
 
 def mesh_motion():
+    """The pulsing pipe with the previous defaults (CG to 1e-10 from a zero
+    guess, constraints rebuilt every step: the baseline) against the
+    current ones (tolerance from the fluid, projection onto the previous
+    solutions, constraints built once)."""
     prm = os.path.join(bc.ROOT, "tests", "prm", "pipe-wall-motion.prm")
     finer = ["Geometry/Pipe/Core cells=4", "Geometry/Pipe/Radial cells=4",
              "Geometry/Pipe/Axial cells=8", "Time/End time=0.125"]
+    cases = [("1e-10, zero guess (previous default)",
+              ["Mesh motion/Solver tolerance=1e-10", "Mesh motion/Projection vectors=0"]),
+             ("1e-6, zero guess", ["Mesh motion/Solver tolerance=1e-6",
+                                   "Mesh motion/Projection vectors=0"]),
+             ("auto (1e-10), projection 8 (default)", [])]
     rows = []
-    for tol in ("1e-10", "1e-6"):
-        info, csv_rows = bc.run(prm, finer + ["Mesh motion/Solver tolerance=" + tol],
-                                os.path.join(bc.WORK, "solvers-mm-" + tol))
-        motion = bc.phase(info, "mesh motion: solve")
+    for name, sets in cases:
+        info, csv_rows = bc.run(prm, finer + sets,
+                                os.path.join(bc.WORK, "solvers-mm-" + tag(name)))
+        steps = info["steps"]
+        loop = bc.phase(info, "mesh motion")
+        total = bc.phase(info, "mesh motion: solve")
         fluid = bc.phase(info, "fluid: assemble Jacobian") + bc.phase(
             info, "fluid: assemble residual") + bc.phase(info, "fluid: linear solve")
-        rows.append([tol, info["dofs"]["mesh motion"], info["dofs"]["fluid"], info["steps"],
-                     "%.3f" % (motion / info["steps"]), "%.3f" % (fluid / info["steps"]),
-                     "%.1f %%" % (100 * motion / fluid), csv_rows[-1]["min_J"],
+        rows.append([name, info["dofs"]["mesh motion"], info["dofs"]["fluid"], steps,
+                     info.get("counters", {}).get("mesh motion CG iterations", "-"),
+                     "%.4f" % (loop / steps), "%.3f" % (total / steps),
+                     "%.3f" % (fluid / steps), "%.1f %%" % (100 * loop / fluid),
+                     "%.1f %%" % (100 * total / fluid), csv_rows[-1]["min_J"],
                      csv_rows[-1]["Q(outflow)"]])
-        print("mesh motion tol %s: %s" % (tol, rows[-1]), flush=True)
+        print("mesh motion %s: %s" % (name, rows[-1]), flush=True)
     return rows
 
 
@@ -209,9 +224,14 @@ def main():
                "not converge there: more than 7 min without a converged Newton step on DFG, "
                "100+ GMRES iterations per Newton step on Womersley).\n\n")
     md += "## Mesh motion (pulsing pipe, Q2, elastic, CG + AMG)\n\n"
-    md += bc.table(["CG tolerance", "mesh DoFs", "fluid DoFs", "steps", "motion [s/step]",
-                    "fluid assembly + solve [s/step]", "motion / fluid", "min J (last)",
-                    "Q(outflow) (last)"], m_rows) + "\n"
+    md += ("`time loop`: the component's time in the steps (constraints, CG, velocity, "
+           "geometry, Jacobian check); `with initial state`: also the solves of the initial "
+           "displacement and velocity (three solves before the first step, the first from "
+           "zero). Fluid: assembly and GMRES of the fluid.\n\n")
+    md += bc.table(["CG tolerance, initial guess", "mesh DoFs", "fluid DoFs", "steps",
+                    "CG iterations (all)", "time loop [s/step]", "with initial state [s/step]",
+                    "fluid [s/step]", "time loop / fluid", "with initial state / fluid",
+                    "min J (last)", "Q(outflow) (last)"], m_rows) + "\n"
     path = os.path.join(bc.ROOT, "doc", "benchmarks", "solvers.md")
     with open(path, "w") as f:
         f.write(md)

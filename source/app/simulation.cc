@@ -179,6 +179,11 @@ namespace valvefsi
       for (const auto &t : c->phase_times())
         phases.add(t.first, dealii::Utilities::MPI::max(t.second, comm));
 
+    JsonObject counters;
+    for (const auto &c : components)
+      for (const auto &n : c->counters())
+        counters.add(n.first, n.second);
+
     const JsonObject final_values = final_functionals_json();
 
     const double wall =
@@ -216,6 +221,7 @@ namespace valvefsi
     run.add("peak_memory_MB_per_rank_max", peak_max);
     run.add("peak_memory_MB_total", peak_sum);
     run.add("wall_time_per_phase", phases);
+    run.add("counters", counters);
     run.add("final_functionals", final_values);
     run.add_raw("parameters", parameters.str());
 

@@ -32,6 +32,37 @@ namespace valvefsi
 
 
 
+  double
+  parse_auto_or_positive(const std::string &text,
+                         const double       automatic,
+                         const std::string &section,
+                         const std::string &entry)
+  {
+    if (text == "auto")
+      return automatic;
+    const std::string expected =
+      "expected 'auto' or a positive number, not '" + text + "'.";
+    double value = 0;
+    try
+      {
+        std::size_t pos = 0;
+        value           = std::stod(text, &pos);
+        check_input(pos == text.size(), section, entry, expected);
+      }
+    catch (const std::invalid_argument &)
+      {
+        throw InputError(section, entry, expected);
+      }
+    catch (const std::out_of_range &)
+      {
+        throw InputError(section, entry, expected);
+      }
+    check_input(value > 0, section, entry, expected);
+    return value;
+  }
+
+
+
   std::string
   one_line_message(const std::exception &exc)
   {

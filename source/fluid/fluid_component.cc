@@ -115,6 +115,13 @@ namespace valvefsi
   void
   FluidComponent<dim>::setup()
   {
+    // a mesh motion that never moves the mesh: the fixed-mesh path (its
+    // degree is still checked, as for a moving mesh)
+    if (kinematics != nullptr && !kinematics->moves())
+      {
+        check_mesh_degree(*kinematics, params.degree);
+        kinematics = nullptr;
+      }
     if (kinematics != nullptr)
       {
         geometry.reference = &kinematics->reference_mapping();
@@ -317,6 +324,18 @@ namespace valvefsi
   FluidComponent<dim>::geometry_degree() const
   {
     return params.degree;
+  }
+
+
+
+  template <int dim>
+  double
+  FluidComponent<dim>::geometry_tolerance() const
+  {
+    // two orders below the Newton solver's relative tolerance: the geometry
+    // error then moves the converged residual by about 1 % of what the
+    // Newton iteration leaves (1e-10 with the default 1e-8)
+    return 1e-2 * params.newton.relative_tolerance;
   }
 
 

@@ -67,28 +67,10 @@ namespace valvefsi
     reynolds_stress      = prm.get_bool("Reynolds stress");
     tau_bar_term         = prm.get_bool("Tau bar term");
     prm.leave_subsection();
-    if (ci == "auto")
-      C_I = 6.0 * std::pow(double(degree), 4);
-    else
-      {
-        try
-          {
-            std::size_t pos = 0;
-            C_I             = std::stod(ci, &pos);
-            check_input(pos == ci.size(), section, "C_I", "");
-          }
-        catch (const std::exception &)
-          {
-            throw InputError(section,
-                             "C_I",
-                             "expected 'auto' or a positive number, not '" +
-                               ci + "'.");
-          }
-        check_input(C_I > 0,
-                    section,
-                    "C_I",
-                    "expected 'auto' or a positive number, not '" + ci + "'.");
-      }
+    C_I = parse_auto_or_positive(ci,
+                                 6.0 * std::pow(double(degree), 4),
+                                 section,
+                                 "C_I");
   }
 
 

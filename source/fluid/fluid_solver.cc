@@ -267,18 +267,29 @@ namespace valvefsi
 
   template <int dim>
   void
-  FluidSolver<dim>::setup_mesh_velocity()
+  check_mesh_degree(const MeshKinematics<dim> &kinematics,
+                    const unsigned int         degree)
   {
-    const auto &mesh_dofs = geometry.kinematics->displacement_dof_handler();
-    check_input(mesh_dofs.get_fe().degree == params.degree,
+    const unsigned int mesh_degree =
+      kinematics.displacement_dof_handler().get_fe().degree;
+    check_input(mesh_degree == degree,
                 "Mesh motion",
                 "Degree",
                 "the mesh displacement has degree " +
-                  std::to_string(mesh_dofs.get_fe().degree) +
-                  " but the fluid velocity degree " +
-                  std::to_string(params.degree) +
+                  std::to_string(mesh_degree) +
+                  " but the fluid velocity degree " + std::to_string(degree) +
                   "; the mesh velocity must live in the velocity space "
                   "(set Degree = 0).");
+  }
+
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::setup_mesh_velocity()
+  {
+    check_mesh_degree(*geometry.kinematics, params.degree);
+    const auto &mesh_dofs = geometry.kinematics->displacement_dof_handler();
     // The owned velocity DoFs and the mesh DoFs of the same component at
     // the same node (the pressure has no mesh counterpart).
     std::vector<unsigned int> components(dim + 1,
@@ -1119,4 +1130,8 @@ namespace valvefsi
 
   template class FluidSolver<2>;
   template class FluidSolver<3>;
+  template void
+  check_mesh_degree(const MeshKinematics<2> &, const unsigned int);
+  template void
+  check_mesh_degree(const MeshKinematics<3> &, const unsigned int);
 } // namespace valvefsi

@@ -24,6 +24,7 @@ namespace valvefsi
     , mapping(reference_mapping)
     , params(params)
     , comm(comm)
+    , projection(params.projection_vectors)
   {}
 
 
@@ -232,6 +233,7 @@ namespace valvefsi
         }
     full_matrix.compress(dealii::VectorOperation::add);
     matrix.compress(dealii::VectorOperation::add);
+    projection.clear();
 
     dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
     data.elliptic              = true;
@@ -282,7 +284,7 @@ namespace valvefsi
                                       false,
                                       false);
         dealii::SolverCG<dealii::TrilinosWrappers::MPI::Vector> cg(control);
-        increment = 0;
+        projection.guess(rhs, increment);
         try
           {
             cg.solve(matrix, increment, rhs, amg);
@@ -296,6 +298,7 @@ namespace valvefsi
           }
         its = control.last_step();
         homogeneous.set_zero(increment);
+        projection.add(matrix, increment);
         x += increment;
       }
     if (base != nullptr)

@@ -12,12 +12,32 @@
 #include <valvefsi/mesh_motion/mesh_motion_component.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <limits>
+#include <map>
+#include <set>
 #include <sstream>
 
 namespace valvefsi
 {
+  namespace
+  {
+    void
+    check_moving_boundary(const bool has_moving_boundary)
+    {
+      check_input(has_moving_boundary,
+                  "Mesh motion",
+                  "Distance exponent",
+                  "the distance stiffening needs a moving boundary (a "
+                  "conforming wall, or a boundary with Type = displacement), "
+                  "and this scene has none.");
+    }
+  } // namespace
+
+
+
   const BoundaryDisplacementParameters::Choices &
   MeshMotionParameters::boundary_choices()
   {
@@ -159,11 +179,25 @@ namespace valvefsi
       "evaluated on the configuration d_{n+alpha_f}: 'alpha_m' (v_{n+alpha_m}, "
       "second order in time) or 'alpha_f' (v_{n+alpha_f}, first order unless "
       "alpha_m = alpha_f); see doc/design.md.");
-    prm.declare_entry("Solver tolerance",
-                      "1e-10",
-                      Double(0),
-                      "Relative tolerance of the CG solver of the elastic "
-                      "problem.");
+    prm.declare_entry(
+      "Solver tolerance",
+      "auto",
+      Anything(),
+      "Tolerance of the CG solver of the elastic problem, relative to its "
+      "right-hand side: a positive number, or 'auto': the accuracy the "
+      "components on the moving mesh need of its positions (the fluid: 1e-2 "
+      "times its Nonlinear solver/Relative tolerance, i.e. 1e-10 by "
+      "default; 1e-10 without such a component).");
+    prm.declare_entry(
+      "Projection vectors",
+      "8",
+      Integer(0, 100),
+      "Number of previous solutions of the elastic problem kept to start "
+      "each CG solve from the projection of the new solution onto their span "
+      "(Fischer 1998); a boundary motion that combines earlier ones needs "
+      "no CG iteration. 0: start from zero. With Formulation = incremental or "
+      "Stiffening Jacobian = current the matrix changes every step, and only "
+      "the coupling passes of one step share the vectors.");
     BoundaryDisplacementParameters::declare_boundary_subsections(
       prm, names_to_declare(input), boundary_choices(), dim);
     prm.leave_subsection();
@@ -189,9 +223,13 @@ namespace valvefsi
     elastic.distance_scale      = prm.get_double("Distance scale");
     elastic.current_stiffening =
       elastic.incremental || prm.get("Stiffening Jacobian") == "current";
-    elastic.tolerance      = prm.get_double("Solver tolerance");
-    minimum_jacobian_ratio = prm.get_double("Minimum Jacobian ratio");
-    velocity_at_alpha_m    = prm.get("Mesh velocity level") == "alpha_m";
+    elastic.tolerance = parse_auto_or_positive(prm.get("Solver tolerance"),
+                                               0.0,
+                                               "Mesh motion",
+                                               "Solver tolerance");
+    elastic.projection_vectors = prm.get_integer("Projection vectors");
+    minimum_jacobian_ratio     = prm.get_double("Minimum Jacobian ratio");
+    velocity_at_alpha_m        = prm.get("Mesh velocity level") == "alpha_m";
     boundaries = BoundaryDisplacementParameters::parse_boundary_subsections(
       prm, names, boundary_choices());
     prm.leave_subsection();
@@ -244,7 +282,8 @@ namespace valvefsi
   MeshMotionComponent<dim>::connect(
     const std::vector<Component<dim> *> &components)
   {
-    unsigned int user_degree = 0;
+    unsigned int user_degree    = 0;
+    double       user_tolerance = std::numeric_limits<double>::infinity();
     for (auto *c : components)
       {
         if (auto *k = dynamic_cast<const WallKinematics<dim> *>(c))
@@ -252,8 +291,15 @@ namespace valvefsi
         if (auto *w = dynamic_cast<const ConformingWall<dim> *>(c))
           wall = w;
         if (auto *u = dynamic_cast<const MovingMeshUser *>(c))
-          user_degree = std::max(user_degree, u->geometry_degree());
+          {
+            user_degree    = std::max(user_degree, u->geometry_degree());
+            user_tolerance = std::min(user_tolerance, u->geometry_tolerance());
+          }
       }
+    // Solver tolerance = auto: the tightest accuracy a user needs
+    if (params.elastic.tolerance == 0)
+      params.elastic.tolerance =
+        std::isfinite(user_tolerance) ? user_tolerance : 1e-10;
     // Degree = 0: the degree of the components assembled on the mesh.
     if (params.degree == 0)
       params.degree = user_degree > 0 ? user_degree : 1;
@@ -349,7 +395,16 @@ namespace valvefsi
     for (auto *v : {&d_current, &v_current, &d_step, &v_step, &d_base})
       v->reinit(owned, relevant, comm);
 
-    if (!prescribed && wall == nullptr)
+    if (!moves())
+      {
+        check_moving_boundary(params.elastic.distance_exponent == 0);
+        if (context.verbosity >= 1 &&
+            dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+          std::cout << "mesh motion: no boundary moves and there is no wall "
+                       "to follow: the mesh stays fixed, nothing is solved"
+                    << std::endl;
+      }
+    else if (!prescribed && wall == nullptr)
       setup_elastic();
     output = std::make_unique<FieldOutput<dim>>(context.output_directory,
                                                 "mesh",
@@ -408,12 +463,7 @@ namespace valvefsi
               add(cell->face(f));
           }
     moving_boundary.gather(context.mpi_communicator);
-    check_input(moving_boundary.n_faces() > 0,
-                "Mesh motion",
-                "Distance exponent",
-                "the distance stiffening needs a moving boundary (a "
-                "conforming wall, or a boundary with Type = displacement), "
-                "and this scene has none.");
+    check_moving_boundary(moving_boundary.n_faces() > 0);
     elastic->set_boundary_distance(moving_boundary);
   }
 
@@ -451,6 +501,7 @@ namespace valvefsi
                       .pairs();
       }
 
+    constraints_cached = false;
     homogeneous.clear();
     homogeneous.reinit(relevant);
     homogeneous.merge(hanging);
@@ -475,6 +526,89 @@ namespace valvefsi
 
 
   template <int dim>
+  bool
+  MeshMotionComponent<dim>::moves() const
+  {
+    return prescribed || wall != nullptr || !boundary_data.moving.empty();
+  }
+
+
+
+  template <int dim>
+  void
+  MeshMotionComponent<dim>::make_constraints(const double t)
+  {
+    const auto boundary_values = [&](const dealii::types::boundary_id b) {
+      auto &function = boundary_data.displacement.at(b)->function();
+      function.set_time(t);
+      std::map<dealii::types::global_dof_index, double> values;
+      dealii::VectorTools::interpolate_boundary_values(
+        *reference, dofs, b, function, values);
+      return values;
+    };
+    if (constraints_cached)
+      {
+        if (!wall_data_lines.empty())
+          {
+            const auto &u = wall_kinematics->wall_displacement();
+            for (const auto &line : wall_data_lines)
+              constraints.set_inhomogeneity(line.first, u[line.second]);
+          }
+        for (const auto &b : boundary_data.displacement)
+          {
+            if (boundary_data.moving.count(b.first) == 0)
+              continue; // fixed: zero at all times
+            const auto values = boundary_values(b.first);
+            for (const auto &line : boundary_data_lines)
+              if (line.second == b.first)
+                constraints.set_inhomogeneity(line.first,
+                                              values.at(line.first));
+          }
+        return;
+      }
+    constraints.clear();
+    constraints.reinit(relevant);
+    constraints.merge(hanging);
+    wall_data_lines.clear();
+    boundary_data_lines.clear();
+    std::set<dealii::types::global_dof_index> data;
+    if (wall != nullptr)
+      {
+        add_wall_constraints(constraints, true);
+        for (const auto &m : wall_dofs)
+          if (constraints.can_store_line(m.first) &&
+              !hanging.is_constrained(m.first) && data.insert(m.first).second)
+            wall_data_lines.emplace_back(m.first, m.second);
+      }
+    // as VectorTools::interpolate_boundary_values does, with a record of
+    // the lines
+    for (const auto &b : boundary_data.displacement)
+      for (const auto &value : boundary_values(b.first))
+        if (constraints.can_store_line(value.first) &&
+            !constraints.is_constrained(value.first))
+          {
+            constraints.add_line(value.first);
+            constraints.set_inhomogeneity(value.first, value.second);
+            boundary_data_lines.emplace_back(value.first, b.first);
+          }
+    if (!boundary_data.slide.empty())
+      dealii::VectorTools::compute_no_normal_flux_constraints(
+        dofs, 0, boundary_data.slide, constraints, *reference);
+    // Cacheable when no line refers to a line with data: close() would
+    // fold the data into that line's inhomogeneity.
+    for (const auto &line : boundary_data_lines)
+      data.insert(line.first);
+    bool refers = false;
+    for (const auto &line : constraints.get_lines())
+      for (const auto &entry : line.entries)
+        refers = refers || data.count(entry.first) > 0;
+    constraints.close();
+    constraints_cached = !refers;
+  }
+
+
+
+  template <int dim>
   unsigned int
   MeshMotionComponent<dim>::compute_displacement(
     const double                           t,
@@ -490,21 +624,12 @@ namespace valvefsi
         hanging.distribute(d);
         return 0;
       }
-    constraints.clear();
-    constraints.reinit(relevant);
-    constraints.merge(hanging);
-    if (wall != nullptr)
-      add_wall_constraints(constraints, true);
-    for (const auto &b : boundary_data.displacement)
+    if (!moves())
       {
-        b.second->function().set_time(t);
-        dealii::VectorTools::interpolate_boundary_values(
-          *reference, dofs, b.first, b.second->function(), constraints);
+        d = 0;
+        return 0;
       }
-    if (!boundary_data.slide.empty())
-      dealii::VectorTools::compute_no_normal_flux_constraints(
-        dofs, 0, boundary_data.slide, constraints, *reference);
-    constraints.close();
+    make_constraints(t);
     if (params.elastic.current_stiffening && !base_assembled)
       {
         d_base = d_old;
@@ -514,10 +639,13 @@ namespace valvefsi
                           *base_mapping);
         base_assembled = true;
       }
-    return elastic->solve(constraints,
-                          homogeneous,
-                          d,
-                          params.elastic.incremental ? &d_old : nullptr);
+    const unsigned int its =
+      elastic->solve(constraints,
+                     homogeneous,
+                     d,
+                     params.elastic.incremental ? &d_old : nullptr);
+    total_iterations += its;
+    return its;
   }
 
 
@@ -679,6 +807,9 @@ namespace valvefsi
   MeshMotionComponent<dim>::finish_step(const TimeStepInfo &step,
                                         SolveReport         report)
   {
+    // a fixed mesh: d = v = 0 and the geometry of initialize()
+    if (!moves())
+      return report;
     dealii::Timer timer;
     // v_{n+1} = (d_{n+1} - d_n) / (gamma dt) - (1 - gamma) / gamma v_n
     const double gamma = step.scheme.gamma;
@@ -873,7 +1004,19 @@ namespace valvefsi
   std::map<std::string, unsigned long long>
   MeshMotionComponent<dim>::n_dofs() const
   {
-    return {{"mesh motion", dofs.n_dofs()}};
+    // (a mesh that never moves solves for nothing)
+    return {{"mesh motion", moves() ? dofs.n_dofs() : 0}};
+  }
+
+
+
+  template <int dim>
+  std::map<std::string, unsigned long long>
+  MeshMotionComponent<dim>::counters() const
+  {
+    if (!elastic)
+      return {};
+    return {{"mesh motion CG iterations", total_iterations}};
   }
 
 

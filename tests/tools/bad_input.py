@@ -141,6 +141,12 @@ def main():
             ("fsi: no cell with the wall's material ids",
              ["--set", "Wall/Material ids=7", a.fsi_prm],
              ["Wall", "Material ids"]),
+            ("mesh motion: tolerance neither 'auto' nor a positive number",
+             ["--set", "Mesh motion/Solver tolerance=fast", a.fsi_prm],
+             ["Mesh motion", "Solver tolerance", "auto"]),
+            ("mesh motion: negative tolerance",
+             ["--set", "Mesh motion/Solver tolerance=-1e-8", a.fsi_prm],
+             ["Mesh motion", "Solver tolerance", "positive"]),
         ]
     ok = True
     for np_ in (1, 2):

@@ -7,8 +7,11 @@ by --column COLUMN:TOL (or all columns with --all TOL).
   --a "--np 1" --a-set ENTRY=VALUE ...   settings of run A
   --b "--np 2" --b-set ENTRY=VALUE ...   settings of run B
   --b-prm FILE                           run B on another scene file
+  --counter NAME:RATIO                   run.json counter NAME of B is at
+                                         most RATIO times A's (work saved)
 """
 import argparse
+import json
 import os
 import sys
 
@@ -32,9 +35,11 @@ def main():
     p.add_argument("--all", type=float)
     p.add_argument("--floor", type=float, default=1e-12)
     p.add_argument("--b-prm")
+    p.add_argument("--counter", action="append", default=[])
     a = p.parse_args()
 
     rows = []
+    counters = []
     for tag, np_, sets, prm in (("a", a.a_np, a.a_set, a.prm),
                                 ("b", a.b_np, a.b_set, a.b_prm or a.prm)):
         out = os.path.join(a.output_dir, tag)
@@ -43,6 +48,8 @@ def main():
             print("FAIL: run %s exited with %d" % (tag, rc))
             sys.exit(1)
         rows.append(read_csv(os.path.join(out, "functionals.csv")))
+        with open(os.path.join(out, "run.json")) as f:
+            counters.append(json.load(f).get("counters", {}))
 
     checks = [(c.split(":")[0], float(c.split(":")[1])) for c in a.column]
     if a.all is not None:
@@ -59,6 +66,13 @@ def main():
         print("%s %-24s A=%-18.12g B=%-18.12g |A-B|=%.3e (rel %.3e) tolerance %.1e"
               % ("PASS" if good else "FAIL", column, va, vb, diff,
                  diff / max(abs(va), abs(vb), a.floor), tol))
+    for spec in a.counter:
+        name, ratio = spec.rsplit(":", 1)
+        ca, cb = counters[0].get(name), counters[1].get(name)
+        good = ca is not None and cb is not None and cb <= float(ratio) * ca
+        ok = ok and good
+        print("%s counter %s: A=%s B=%s (B at most %s x A)"
+              % ("PASS" if good else "FAIL", name, ca, cb, ratio))
     sys.exit(0 if ok else 1)
 
 

@@ -237,6 +237,14 @@ namespace valvefsi
     {
       return {};
     }
+
+    /// Work counts of the run (e.g. iterations of a solver that the step's
+    /// Newton and linear counts do not include), for run.json.
+    virtual std::map<std::string, unsigned long long>
+    counters() const
+    {
+      return {};
+    }
   };
 
   /**

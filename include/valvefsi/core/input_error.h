@@ -37,6 +37,17 @@ namespace valvefsi
               const std::string &message);
 
   /**
+   * The value of an entry that takes 'auto' or a positive number:
+   * @p automatic for 'auto', else the number; anything else is an
+   * InputError about @p section / @p entry.
+   */
+  double
+  parse_auto_or_positive(const std::string &text,
+                         const double       automatic,
+                         const std::string &section,
+                         const std::string &entry);
+
+  /**
    * Reduce a deal.II exception text (which spans many lines, with the
    * location in deal.II's sources and a stack trace) to the one-line
    * "Additional information" it carries.

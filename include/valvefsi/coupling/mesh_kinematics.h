@@ -36,6 +36,14 @@ namespace valvefsi
 
     virtual ~MeshKinematics() = default;
 
+    /**
+     * false: the mesh never moves (no moving boundary, no wall to follow,
+     * no prescribed field), and its users treat it as fixed. Known after
+     * every component's connect().
+     */
+    virtual bool
+    moves() const = 0;
+
     /// The DoF handler of the displacement (FESystem(FE_Q(k), dim)).
     virtual const dealii::DoFHandler<dim> &
     displacement_dof_handler() const = 0;
@@ -65,7 +73,9 @@ namespace valvefsi
    * Offered by a component that is assembled on the moving mesh (the
    * fluid): the polynomial degree it wants the moving geometry to have. A
    * mesh motion with Degree = 0 takes the largest degree of these (1 when
-   * there is none).
+   * there is none). It also states how accurately it needs the mesh
+   * positions: a mesh motion with Solver tolerance = auto solves to the
+   * tightest of these.
    */
   class MovingMeshUser
   {
@@ -74,6 +84,14 @@ namespace valvefsi
     /// Known after parse_parameters().
     virtual unsigned int
     geometry_degree() const = 0;
+
+    /**
+     * The relative accuracy this component needs of the mesh displacement
+     * (known after parse_parameters()): an error of this relative size in
+     * the positions perturbs its residual well below its own tolerance.
+     */
+    virtual double
+    geometry_tolerance() const = 0;
   };
 } // namespace valvefsi
 

@@ -98,6 +98,9 @@ namespace valvefsi
     unsigned int
     geometry_degree() const override;
 
+    double
+    geometry_tolerance() const override;
+
     const dealii::TrilinosWrappers::MPI::Vector &
     wall_displacement() const override;
 

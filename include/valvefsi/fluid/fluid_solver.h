@@ -56,6 +56,18 @@ namespace valvefsi
    * p_{n+1} = (P - (1 - alpha_f) p_n) / alpha_f. state() holds u_{n+1} and
    * p_{n+1}; functionals and output use it.
    */
+  /**
+   * Throws an InputError about Mesh motion/Degree unless the mesh
+   * displacement of @p kinematics has the fluid velocity's @p degree (the
+   * mesh velocity lives in the velocity space).
+   */
+  template <int dim>
+  void
+  check_mesh_degree(const MeshKinematics<dim> &kinematics,
+                    const unsigned int         degree);
+
+
+
   template <int dim>
   class FluidSolver
   {

@@ -9,6 +9,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <valvefsi/linear_algebra/solution_projection.h>
 #include <valvefsi/mesh_motion/boundary_distance.h>
 
 #include <memory>
@@ -40,9 +41,14 @@ namespace valvefsi
     double distance_exponent = 0.0;
     /// d_s of the distance stiffening; 0: the size of the smallest face of
     /// the moving boundary.
-    double       distance_scale = 0.0;
-    double       tolerance      = 1e-10; ///< relative to the initial residual
+    double distance_scale = 0.0;
+    /// CG tolerance relative to the right-hand side (0 before the
+    /// component resolved 'auto')
+    double       tolerance      = 1e-10;
     unsigned int max_iterations = 1000;
+    /// Previous solutions kept for the initial guess (SolutionProjection;
+    /// 0: zero initial guess)
+    unsigned int projection_vectors = 8;
   };
 
   /**
@@ -62,7 +68,10 @@ namespace valvefsi
    * whatever their size (Stein, Tezduyar & Benney 2003). The
    * problem is posed on the undeformed mesh (a total, linear formulation),
    * so its matrix is assembled and its AMG preconditioner built once; each
-   * step is one CG solve with new boundary data.
+   * step is one CG solve with new boundary data, started from the
+   * projection of the solution onto the previous solutions
+   * (SolutionProjection: a boundary motion that is a combination of
+   * earlier ones costs no CG iteration).
    *
    * In the incremental formulation (Stein, Tezduyar & Benney 2003) the
    * component calls assemble() with the
@@ -148,6 +157,7 @@ namespace valvefsi
     dealii::TrilinosWrappers::SparseMatrix    full_matrix;
     dealii::TrilinosWrappers::SparseMatrix    matrix;
     dealii::TrilinosWrappers::PreconditionAMG amg;
+    SolutionProjection                        projection;
     dealii::TrilinosWrappers::MPI::Vector     rhs;
     dealii::TrilinosWrappers::MPI::Vector     increment;
   };

@@ -129,7 +129,13 @@ namespace valvefsi
     std::map<std::string, double>
     phase_times() const override;
 
+    std::map<std::string, unsigned long long>
+    counters() const override;
+
     // MeshKinematics
+    bool
+    moves() const override;
+
     const dealii::DoFHandler<dim> &
     displacement_dof_handler() const override;
 
@@ -177,6 +183,15 @@ namespace valvefsi
     void
     make_homogeneous_constraints();
 
+    /**
+     * The constraints with the boundary data at time @p t. Built once:
+     * when no hanging-node or slide line refers to a line with data, later
+     * calls only replace the data's values (the constraint lines and their
+     * entries do not change with time); otherwise rebuilt each call.
+     */
+    void
+    make_constraints(const double t);
+
     /// Constrain the DoFs of the wall's cells to the wall's displacement
     /// (@p with_values) or to zero.
     void
@@ -198,6 +213,12 @@ namespace valvefsi
     dealii::DoFHandler<dim>                dofs;
     dealii::IndexSet                       owned, relevant;
     dealii::AffineConstraints<double>      hanging, homogeneous, constraints;
+    /// The lines of constraints that carry the data (each once, with the
+    /// wall entry or the boundary of each): the cache is updated through
+    /// them when no other line refers to them (constraints_cached).
+    std::vector<std::pair<dealii::types::global_dof_index, unsigned int>>
+         wall_data_lines, boundary_data_lines;
+    bool constraints_cached = false;
 
     std::unique_ptr<dealii::MappingQCache<dim>> reference;
     std::unique_ptr<dealii::MappingQCache<dim>> current_mapping;
@@ -230,6 +251,7 @@ namespace valvefsi
     unsigned long                     geometry_version  = 0;
     double                            current_min_ratio = 1;
     unsigned int                      last_iterations   = 0;
+    unsigned long long                total_iterations  = 0;
     double                            solve_time        = 0;
     std::unique_ptr<FieldOutput<dim>> output;
   };
