@@ -61,6 +61,14 @@ def phase(info, name):
     return info["wall_time_per_phase"].get(name, 0.0)
 
 
+def write_doc(name, md):
+    """Write the Markdown page doc/benchmarks/NAME and say so."""
+    path = os.path.join(ROOT, "doc", "benchmarks", name)
+    with open(path, "w") as f:
+        f.write(md)
+    print("wrote " + path)
+
+
 def table(header, rows):
     out = "| " + " | ".join(header) + " |\n"
     out += "|" + "|".join("---" for _ in header) + "|\n"

@@ -118,13 +118,10 @@ def main():
     md += bc.table(["preconditioner", "whole run", "assembly", "preconditioner setup", "GMRES",
                     "other"], eff_rows)
     md += ("\n## Rank-count independence (refinement 1, 8 steps, block + velocity ILU)\n\n"
-           "|Q_np - Q_1| / Q_max: the largest difference over the steps.\n\n")
-    md += bc.table(["np", "DoFs", "steps", "GMRES / Newton", "max |Q_np - Q_1| / Q_max",
+           "abs(Q_np - Q_1) / Q_max: the largest difference over the steps.\n\n")
+    md += bc.table(["np", "DoFs", "steps", "GMRES / Newton", "max abs(Q_np - Q_1) / Q_max",
                     "error against exact", "wall [s]"], check_rows)
-    out = os.path.join(bc.ROOT, "doc", "benchmarks", "scaling.md")
-    with open(out, "w") as f:
-        f.write(md)
-    print("wrote " + out)
+    bc.write_doc("scaling.md", md)
 
 
 if __name__ == "__main__":

@@ -232,10 +232,7 @@ def main():
                     "CG iterations (all)", "time loop [s/step]", "with initial state [s/step]",
                     "fluid [s/step]", "time loop / fluid", "with initial state / fluid",
                     "min J (last)", "Q(outflow) (last)"], m_rows) + "\n"
-    path = os.path.join(bc.ROOT, "doc", "benchmarks", "solvers.md")
-    with open(path, "w") as f:
-        f.write(md)
-    print("wrote " + path)
+    bc.write_doc("solvers.md", md)
 
 
 if __name__ == "__main__":
