@@ -2,11 +2,13 @@
 """Per-rank costs for the scaling plan (doc/design.md, "Parallel runs"):
 
 1. Womersley 3D Q2, refinement 2 (89,284 DoFs), 2 steps from the exact
-   periodic state, on np = 1 and 2, with the monolithic AMG ('auto') and the
-   block preconditioner with velocity ILU: wall time of the whole run and
-   of each phase (assembly, preconditioner setup, GMRES), GMRES iterations
-   per Newton step, peak memory per rank, and the parallel efficiency
-   T_1 / (np T_np) of each phase.
+   periodic state, on np = 1 and 2, with the monolithic AMG ('auto'; its
+   coarse levels smoothed by the fine level's ILU, the previous default, and
+   by symmetric Gauss-Seidel, the default now) and the block preconditioner
+   with velocity ILU: wall time of the whole run and of each phase
+   (assembly, preconditioner setup, GMRES), GMRES iterations per Newton
+   step, preconditioner setups, peak memory per rank, and the parallel
+   efficiency T_1 / (np T_np) of each phase.
 2. Correctness on more ranks than cores: refinement 1, 8 steps, np = 1, 2
    and 4 (oversubscribed on this 2-core machine; its times are not
    speed-ups): the flow rate against np = 1 and against the analytic
@@ -29,7 +31,9 @@ from womersley import Womersley, horner  # noqa: E402
 
 PRM = os.path.join(bc.ROOT, "prm", "womersley.prm")
 L = "Fluid/Linear solver/"
-CONFIGS = {"auto (monolithic AMG)": [], "block, velocity ILU": [L + "Preconditioner=block"]}
+CONFIGS = {"auto, coarse levels ILU (previous default)": [L + "AMG coarse-level smoother=same"],
+           "auto (monolithic AMG)": [],
+           "block, velocity ILU": [L + "Preconditioner=block"]}
 R, RHO, MU, T, P0, P1 = 0.5, 1.0, 0.1, 1.0, 2.0, 8.0
 PHASES = [("assembly", ["fluid assembly"]), ("preconditioner setup", ["fluid preconditioner setup"]),
           ("GMRES", ["fluid linear solve"])]
@@ -63,7 +67,8 @@ def per_rank_costs(ref, steps):
             times[(cfg, np_)] = ph
             n = max(1, info["nonlinear_iterations"])
             rows.append([cfg, np_, info["dofs"]["total"], info["steps"],
-                         "%.1f" % (info["linear_iterations"] / n)] +
+                         "%.1f" % (info["linear_iterations"] / n),
+                         info.get("counters", {}).get("fluid preconditioner setups", "-")] +
                         ["%.2f" % ph[k] for k in ("whole run", "assembly", "preconditioner setup",
                                                   "GMRES", "other")] +
                         ["%.0f" % info["peak_memory_MB_per_rank_max"],
@@ -111,7 +116,8 @@ def main():
     md += ("Phases are the maxima over the ranks (run.json); 'other' is the rest of the "
            "whole run (mesh, DoFs, sparsity, output, start-up). Error: max |Q - Q_exact| / Q_max "
            "over the steps.\n\n")
-    md += bc.table(["preconditioner", "np", "DoFs", "steps", "GMRES / Newton", "whole run [s]",
+    md += bc.table(["preconditioner", "np", "DoFs", "steps", "GMRES / Newton",
+                    "preconditioner setups", "whole run [s]",
                     "assembly [s]", "preconditioner setup [s]", "GMRES [s]", "other [s]",
                     "peak MB per rank", "error"], cost_rows)
     md += "\nSpeed-up T_1 / T_2 (parallel efficiency T_1 / (2 T_2)):\n\n"

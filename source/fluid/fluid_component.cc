@@ -270,6 +270,15 @@ namespace valvefsi
 
 
   template <int dim>
+  std::map<std::string, unsigned long long>
+  FluidComponent<dim>::counters() const
+  {
+    return {{"fluid preconditioner setups", solver->linear_solver().n_setups}};
+  }
+
+
+
+  template <int dim>
   double
   FluidComponent<dim>::coupling_residual(const TimeStepInfo &step)
   {

@@ -2,6 +2,7 @@
 #include <deal.II/lac/trilinos_index_access.h>
 
 #include <valvefsi/linear_algebra/block_preconditioner.h>
+#include <valvefsi/linear_algebra/trilinos_setup.h>
 
 #include <EpetraExt_MatrixMatrix.h>
 #include <Epetra_Vector.h>
@@ -282,12 +283,15 @@ namespace valvefsi
         auto velocity_data           = data.velocity;
         velocity_data.constant_modes = block_modes(data.constant_modes, 0);
         auto p = std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
-        p->initialize(*blocks[0][0], velocity_data);
+        initialize_amg(*p,
+                       *blocks[0][0],
+                       velocity_data,
+                       data.amg_coarse_smoother);
         velocity = std::move(p);
       }
     auto schur_data           = data.schur;
     schur_data.constant_modes = block_modes(data.constant_modes, 1);
-    schur_amg.initialize(*schur, schur_data);
+    initialize_amg(schur_amg, *schur, schur_data, data.amg_coarse_smoother);
   }
 
 

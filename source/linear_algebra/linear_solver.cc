@@ -6,6 +6,7 @@
 
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/linear_algebra/linear_solver.h>
+#include <valvefsi/linear_algebra/trilinos_setup.h>
 
 #include <map>
 
@@ -89,6 +90,16 @@ namespace valvefsi
                       Double(0),
                       "ML aggregation threshold.");
     prm.declare_entry("AMG W-cycle", "false", Bool(), "W- instead of V-cycle.");
+    prm.declare_entry(
+      "AMG coarse-level smoother",
+      "symmetric Gauss-Seidel",
+      Selection("same|ILU|Gauss-Seidel|symmetric Gauss-Seidel|Jacobi|"
+                "Chebyshev"),
+      "ML smoother of the levels below the finest (above the coarsest, which "
+      "is solved directly); 'same': AMG smoother on every level. Smoothed "
+      "aggregation makes those levels dense (Q2 3D: about 1,300 entries per "
+      "row on level 1), where an ILU costs as much as the rest of the setup "
+      "(doc/benchmarks/scaling.md).");
     prm.declare_entry("Direct solver",
                       "Amesos_Mumps",
                       Selection("Amesos_Mumps|Amesos_Klu"),
@@ -164,12 +175,15 @@ namespace valvefsi
     amg_smoother_sweeps = prm.get_integer("AMG smoother sweeps");
     amg_threshold       = prm.get_double("AMG aggregation threshold");
     amg_w_cycle         = prm.get_bool("AMG W-cycle");
-    direct_solver       = prm.get("Direct solver");
-    block_velocity_ilu  = prm.get("Block velocity preconditioner") == "ilu";
-    compact_schur       = prm.get("Schur complement") == "compact SIMPLE";
-    schur_smoother      = prm.get("Schur smoother");
-    rebuild             = rebuilds.at(prm.get("Rebuild preconditioner"));
-    rebuild_iterations  = prm.get_integer("Rebuild iterations");
+    amg_coarse_smoother = prm.get("AMG coarse-level smoother");
+    if (amg_coarse_smoother == "same")
+      amg_coarse_smoother.clear();
+    direct_solver      = prm.get("Direct solver");
+    block_velocity_ilu = prm.get("Block velocity preconditioner") == "ilu";
+    compact_schur      = prm.get("Schur complement") == "compact SIMPLE";
+    schur_smoother     = prm.get("Schur smoother");
+    rebuild            = rebuilds.at(prm.get("Rebuild preconditioner"));
+    rebuild_iterations = prm.get_integer("Rebuild iterations");
     prm.leave_subsection();
   }
 
@@ -397,6 +411,7 @@ namespace valvefsi
   LinearSolver::build(const dealii::TrilinosWrappers::SparseMatrix &A)
   {
     dealii::Timer timer;
+    ++n_setups;
     preconditioner.reset();
     Assert(params.preconditioner !=
              LinearSolverParameters::Preconditioner::automatic,
@@ -421,8 +436,9 @@ namespace valvefsi
         data.velocity_ilu_data = ilu_data(params);
         data.schur =
           amg_data(params, higher_order, true, params.schur_smoother);
-        data.compact_schur  = params.compact_schur;
-        data.constant_modes = constant_modes;
+        data.compact_schur       = params.compact_schur;
+        data.amg_coarse_smoother = params.amg_coarse_smoother;
+        data.constant_modes      = constant_modes;
         block->initialize(A, data);
         active = block.get();
         valid  = true;
@@ -440,7 +456,10 @@ namespace valvefsi
         auto p = std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
         auto data = amg_data(params, higher_order, false, params.amg_smoother);
         data.constant_modes = constant_modes;
-        p->initialize(A, data);
+        initialize_amg(*p,
+                       A.trilinos_matrix(),
+                       data,
+                       params.amg_coarse_smoother);
         preconditioner = std::move(p);
       }
     else

@@ -3,6 +3,12 @@
 
 #include <valvefsi/linear_algebra/trilinos_setup.h>
 
+#include <Epetra_MultiVector.h>
+#include <Teuchos_ParameterList.hpp>
+
+#include <memory>
+#include <string>
+
 namespace valvefsi
 {
   template <int dim>
@@ -98,4 +104,20 @@ namespace valvefsi
   VALVEFSI_INSTANTIATE(2)
   VALVEFSI_INSTANTIATE(3)
 #undef VALVEFSI_INSTANTIATE
+  void
+  initialize_amg(
+    dealii::TrilinosWrappers::PreconditionAMG                       &amg,
+    const Epetra_RowMatrix                                          &matrix,
+    const dealii::TrilinosWrappers::PreconditionAMG::AdditionalData &data,
+    const std::string &coarse_smoother)
+  {
+    Teuchos::ParameterList              list;
+    std::unique_ptr<Epetra_MultiVector> modes; // alive until the setup is done
+    data.set_parameters(list, modes, matrix);
+    if (!coarse_smoother.empty())
+      for (int level = 1; level < list.get("max levels", 10); ++level)
+        list.set("smoother: type (level " + std::to_string(level) + ")",
+                 coarse_smoother);
+    amg.initialize(matrix, list);
+  }
 } // namespace valvefsi

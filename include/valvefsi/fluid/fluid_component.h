@@ -81,6 +81,9 @@ namespace valvefsi
     std::map<std::string, double>
     phase_times() const override;
 
+    std::map<std::string, unsigned long long>
+    counters() const override;
+
     double
     coupling_residual(const TimeStepInfo &step) override;
 

@@ -53,6 +53,9 @@ namespace valvefsi
       bool compact_schur = true;
       /// constant modes of the monolithic unknowns, per locally owned row
       std::vector<std::vector<bool>> constant_modes;
+      /// smoother of the AMGs' coarse levels (initialize_amg(); empty: the
+      /// fine level's)
+      std::string amg_coarse_smoother;
     };
 
     /**

@@ -63,12 +63,14 @@ namespace valvefsi
     std::string  amg_smoother             = "ILU";
     double       amg_threshold            = 0.05;
     bool         amg_w_cycle              = false;
-    std::string  direct_solver            = "Amesos_Mumps";
-    bool         block_velocity_ilu       = true;
-    bool         compact_schur            = true;
-    std::string  schur_smoother           = "symmetric Gauss-Seidel";
-    Rebuild      rebuild                  = Rebuild::adaptive;
-    unsigned int rebuild_iterations       = 50;
+    /// ML smoother of levels 1, 2, ... (empty: amg_smoother on all levels)
+    std::string  amg_coarse_smoother = "symmetric Gauss-Seidel";
+    std::string  direct_solver       = "Amesos_Mumps";
+    bool         block_velocity_ilu  = true;
+    bool         compact_schur       = true;
+    std::string  schur_smoother      = "symmetric Gauss-Seidel";
+    Rebuild      rebuild             = Rebuild::adaptive;
+    unsigned int rebuild_iterations  = 50;
 
     /// @p default_solver: the default of Solver (gmres or direct).
     static void
@@ -173,8 +175,9 @@ namespace valvefsi
           const std::vector<LowRankTerm>               &low_rank = {});
 
     /// Wall time spent in building preconditioners and in iterating.
-    double setup_time = 0;
-    double solve_time = 0;
+    double       setup_time = 0;
+    double       solve_time = 0;
+    unsigned int n_setups   = 0; ///< preconditioner (or factorization) builds
 
   private:
     void

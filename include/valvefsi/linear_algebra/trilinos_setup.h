@@ -6,10 +6,14 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <Epetra_RowMatrix.h>
+
 #include <initializer_list>
+#include <string>
 
 namespace valvefsi
 {
@@ -35,6 +39,22 @@ namespace valvefsi
     const dealii::IndexSet                  &owned,
     const dealii::IndexSet                  &relevant,
     const MPI_Comm                           comm);
+
+  /**
+   * Build the ML preconditioner @p amg of @p matrix with the settings
+   * @p data, the levels below the finest smoothed by @p coarse_smoother (an
+   * ML smoother type; empty: data.smoother_type on every level). The
+   * Galerkin products of smoothed aggregation make those levels nearly
+   * dense (Q2 3D: 1,300 entries per row on level 1 against 210 on the
+   * finest), where an ILU factorization costs as much as the rest of the
+   * setup and a Gauss-Seidel sweep does not.
+   */
+  void
+  initialize_amg(
+    dealii::TrilinosWrappers::PreconditionAMG                       &amg,
+    const Epetra_RowMatrix                                          &matrix,
+    const dealii::TrilinosWrappers::PreconditionAMG::AdditionalData &data,
+    const std::string &coarse_smoother);
 
   /**
    * Reinitialize @p matrix with the rows and columns @p owned and the
