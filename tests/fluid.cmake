@@ -171,6 +171,17 @@ valvefsi_test(NAME mpi/poiseuille-file-np2 LABEL quick NP 2 COMMAND
   --check "Q(outflow):0.8332625:1e-8"
   --check "p_mean(inflow):199.983:1e-8"
   --check "p(mid):99.9915:1e-8")
+# Geometry/Triangulation = fully distributed: rank 0 alone reads, refines
+# (here with hanging nodes on the walls) and partitions the mesh (METIS);
+# np = 2 reproduces the p4est path on one rank, which fluid/poiseuille-file
+# checks against the exact solution (values of order 1 to 200 to 1e-8
+# relative, the near-zero ones to 1e-8 absolute).
+valvefsi_test(NAME mpi/poiseuille-file-fully-distributed-np2 LABEL quick NP 2
+  COMMAND ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${TPRM}/poiseuille-file.prm
+  --output-dir ${OUT}/poiseuille-file-fd-np2 --b-np 2
+  --b-set "Geometry/Triangulation=fully distributed"
+  --b-set "Geometry/Partitioner=metis" --all 1e-8 --floor 1)
 
 # --- Stability -------------------------------------------------------------
 # Large time step: DFG 2D-3 with dt = 0.1 (convective CFL about 15 at the

@@ -88,6 +88,26 @@ valvefsi_test(NAME fsi/lame-tube-np2 LABEL quick NP 2 COMMAND
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${TPRM}/lame-tube.prm
   --set "Time/End time=0.02"
   --output-dir ${OUT}/lame-tube-np2 --b-np 2 --all 1e-6 --floor 1e-5)
+# The same conforming fluid-wall-mesh scene on a mesh file: --write-mesh
+# writes the generated tube (with its wall's material id and the boundary
+# ids of inflow, outflow, outer surface and rings), then the fully
+# distributed triangulation on 2 ranks (rank 0 reads and partitions) runs
+# it as the p4est path on one rank does, to 1e-8.
+valvefsi_test(NAME mesh/write-mesh-lame-tube LABEL quick COMMAND
+  ${EXE} --write-mesh ${OUT}/lame-tube.msh ${TPRM}/lame-tube.prm)
+set_tests_properties(mesh/write-mesh-lame-tube PROPERTIES
+  FIXTURES_SETUP lame_tube_mesh)
+valvefsi_test(NAME mpi/lame-tube-fully-distributed-np2 LABEL quick NP 2
+  COMMAND ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${TPRM}/lame-tube.prm
+  --set "Time/End time=0.02" --set "Geometry/Source=file"
+  --set "Geometry/Mesh file=${OUT}/lame-tube.msh"
+  --set "Geometry/Boundary names=inflow:0, outflow:1, outer:2, ring:3"
+  --output-dir ${OUT}/lame-tube-fd-np2 --b-np 2
+  --b-set "Geometry/Triangulation=fully distributed"
+  --all 1e-8 --floor 1e-5)
+set_tests_properties(mpi/lame-tube-fully-distributed-np2 PROPERTIES
+  FIXTURES_REQUIRED lame_tube_mesh)
 # Strong added mass (rho_s = rho_f, thin wall, dt = 1e-4): completes, the
 # coupled residual reaches 1e-6 of the predictor's in at most 5 passes at
 # every step, and the wall's radial displacement stays below twice the

@@ -1,6 +1,7 @@
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
+#include <deal.II/grid/grid_out.h>
 
 #include <valvefsi/app/simulation.h>
 #include <valvefsi/core/input_error.h>
@@ -10,8 +11,11 @@
 #include <boost/property_tree/ptree.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -29,7 +33,6 @@ namespace valvefsi
     , input(input)
     , comm(comm)
     , is_root(dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-    , triangulation(comm)
     , timer(comm,
             std::cout,
             dealii::TimerOutput::never,
@@ -89,15 +92,20 @@ namespace valvefsi
     if (needs_mesh)
       {
         dealii::TimerOutput::Scope scope(timer, "mesh");
-        create_mesh<dim>(triangulation,
-                         mesh_params,
-                         *boundary_names,
-                         constants);
+        triangulation =
+          create_mesh<dim>(comm, mesh_params, *boundary_names, constants);
       }
+    else
+      triangulation =
+        std::make_unique<dealii::parallel::distributed::Triangulation<dim>>(
+          comm);
+
+    if (!cl.write_mesh.empty())
+      return; // (the components are not needed to write the mesh)
 
     context = std::make_unique<SceneContext<dim>>(
       SceneContext<dim>{comm,
-                        triangulation,
+                        *triangulation,
                         *boundary_names,
                         constants,
                         time_params,
@@ -208,8 +216,8 @@ namespace valvefsi
     JsonObject run = run_summary(status, message);
     run.add("active_cells",
             static_cast<unsigned long long>(
-              triangulation.n_levels() > 0 ?
-                triangulation.n_global_active_cells() :
+              triangulation->n_levels() > 0 ?
+                triangulation->n_global_active_cells() :
                 0));
     run.add("dofs", dofs_json);
     run.add("nonlinear_iterations",
@@ -326,8 +334,8 @@ namespace valvefsi
       for (const auto &d : c->n_dofs())
         total_dofs += d.second;
     pout << "valvefsi: " << dim << "D scene '" << input.filename() << "', "
-         << (triangulation.n_levels() > 0 ?
-               triangulation.n_global_active_cells() :
+         << (triangulation->n_levels() > 0 ?
+               triangulation->n_global_active_cells() :
                0)
          << " cells, " << total_dofs << " DoFs, "
          << dealii::Utilities::MPI::n_mpi_processes(comm) << " MPI rank(s)"
@@ -594,6 +602,53 @@ namespace valvefsi
 
 
   template <int dim>
+  void
+  Simulation<dim>::write_mesh(const std::string &file) const
+  {
+    if (file.size() < 4 || file.compare(file.size() - 4, 4, ".msh") != 0)
+      throw InputError("--write-mesh writes Gmsh files; the file name '" +
+                       file + "' must end in .msh.");
+    if (dealii::Utilities::MPI::n_mpi_processes(comm) != 1)
+      throw InputError("--write-mesh writes the whole mesh from one MPI "
+                       "rank; run it without mpirun (or with -np 1).");
+    if (triangulation->n_levels() == 0)
+      throw InputError("--write-mesh: the scene '" + input.filename() +
+                       "' has no mesh (none of its components needs one).");
+    // (a Gmsh file holds a conforming mesh: the cells of a locally refined
+    // one would not meet at their hanging vertices when read back)
+    for (const auto &cell : triangulation->active_cell_iterators())
+      for (const auto f : cell->face_indices())
+        if (!cell->at_boundary(f) && cell->neighbor_is_coarser(f))
+          throw InputError(
+            "--write-mesh writes conforming meshes, and Geometry/Local "
+            "refinement leaves hanging nodes in the mesh of '" +
+            input.filename() +
+            "'; write the mesh without it and refine after reading.");
+    const auto      parent = std::filesystem::path(file).parent_path();
+    std::error_code ignored; // (a failure shows when the file is opened)
+    if (!parent.empty())
+      std::filesystem::create_directories(parent, ignored);
+    std::ofstream out(file);
+    if (!out)
+      throw InputError("--write-mesh: cannot open '" + file +
+                       "' for writing: " + std::strerror(errno) + ".");
+    // faces: the boundary ids other than 0 (Gmsh's default on reading)
+    out << std::setprecision(17);
+    dealii::GridOut grid_out;
+    grid_out.set_flags(dealii::GridOutFlags::Msh(true, false));
+    grid_out.write_msh(*triangulation, out);
+    out.close();
+    if (!out)
+      throw InputError("--write-mesh: writing '" + file +
+                       "' failed: " + std::strerror(errno) + ".");
+    std::cout << "valvefsi: wrote the mesh of " << input.filename() << " ("
+              << triangulation->n_global_active_cells() << " cells) to " << file
+              << "." << std::endl;
+  }
+
+
+
+  template <int dim>
   int
   run_scene(const CommandLine &cl, const InputFile &input, MPI_Comm comm)
   {
@@ -607,7 +662,9 @@ namespace valvefsi
       try
         {
           simulation.setup();
-          if (cl.validate_only)
+          if (!cl.write_mesh.empty())
+            simulation.write_mesh(cl.write_mesh);
+          else if (cl.validate_only)
             {
               if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
                 std::cout << "valvefsi: " << input.filename()

@@ -13,6 +13,10 @@ namespace valvefsi
            "default, pattern and documentation\n"
            "  valvefsi --validate FILE.prm             parse and check the "
            "scene, solve nothing\n"
+           "  valvefsi --write-mesh MESH.msh FILE.prm  build the scene's "
+           "mesh, write it\n"
+           "                                           (Gmsh, with material "
+           "and boundary ids), solve nothing\n"
            "  mpirun -np N valvefsi FILE.prm\n";
   }
 
@@ -41,6 +45,10 @@ namespace valvefsi
           cl.output_dir = arg.substr(13);
         else if (arg == "--print-parameters")
           cl.print_parameters = true;
+        else if (arg == "--write-mesh")
+          cl.write_mesh = value_of(arg);
+        else if (arg.rfind("--write-mesh=", 0) == 0)
+          cl.write_mesh = arg.substr(13);
         else if (arg == "--validate")
           cl.validate_only = true;
         else if (arg == "--help" || arg == "-h")

@@ -24,8 +24,8 @@ namespace valvefsi
 
     template <int dim>
     void
-    make_flap_channel(dealii::parallel::distributed::Triangulation<dim> &tria,
-                      const MeshParameters                              &params)
+    make_flap_channel(dealii::Triangulation<dim> &tria,
+                      const MeshParameters       &params)
     {
       const std::string section = "Geometry";
       check_input(dim == 3,

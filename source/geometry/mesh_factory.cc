@@ -1,7 +1,12 @@
 #include <deal.II/base/function_parser.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
+#include <deal.II/distributed/fully_distributed_tria.h>
+#include <deal.II/distributed/tria.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/tria_description.h>
 
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/geometry/mesh_factory.h>
@@ -59,6 +64,27 @@ namespace valvefsi
         "'inflow:0, outflow:1, walls:2 3'. Every boundary id of the mesh "
         "must be named; boundary conditions and functionals refer to "
         "these names.");
+      prm.declare_entry(
+        "Triangulation",
+        "distributed",
+        Selection("distributed|fully distributed"),
+        "How the mesh is distributed over the MPI ranks. 'distributed': a "
+        "p4est forest; every rank holds the whole generated or read mesh as "
+        "its coarse mesh and refines its own part. 'fully distributed': "
+        "rank 0 alone reads and refines the mesh (Source = file only), "
+        "partitions it (Partitioner) and sends every rank its cells and one "
+        "layer of ghost cells, so that no rank keeps the whole mesh; for "
+        "large meshes from file. Both give the same mesh; results agree to "
+        "the solver tolerance.");
+      prm.declare_entry(
+        "Partitioner",
+        "z-order",
+        Selection("z-order|metis"),
+        "Triangulation = fully distributed: how the cells are split among "
+        "the ranks. 'z-order': along the space-filling curve of the coarse "
+        "cells, as p4est does (sibling cells stay together); 'metis': a "
+        "graph partition of the active cells, fewer cut faces for "
+        "unstructured meshes.");
       prm.declare_entry("Global refinement",
                         "0",
                         Integer(0, 20),
@@ -101,8 +127,13 @@ namespace valvefsi
   MeshParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Geometry");
-    source    = prm.get("Source") == "file" ? Source::file : Source::generator;
-    generator = prm.get("Generator");
+    source = prm.get("Source") == "file" ? Source::file : Source::generator;
+    kind   = prm.get("Triangulation") == "fully distributed" ?
+               Kind::fully_distributed :
+               Kind::distributed;
+    partitioner = prm.get("Partitioner") == "metis" ? Partitioner::metis :
+                                                      Partitioner::z_order;
+    generator   = prm.get("Generator");
     generator_arguments = prm.get("Generator arguments");
     mesh_file           = prm.get("Mesh file");
     boundary_names      = prm.get("Boundary names");
@@ -121,6 +152,12 @@ namespace valvefsi
                 "Geometry",
                 "Mesh file",
                 "Source = file needs a Mesh file.");
+    check_input(kind != Kind::fully_distributed || source == Source::file,
+                "Geometry",
+                "Triangulation",
+                "'fully distributed' reads its mesh from a file (Source = "
+                "file): a generator's curved manifolds are not sent to the "
+                "other ranks. Use 'distributed' for generated meshes.");
   }
 
 
@@ -178,10 +215,10 @@ namespace valvefsi
 
   template <int dim>
   void
-  create_mesh(dealii::parallel::distributed::Triangulation<dim> &tria,
-              const MeshParameters                              &params,
-              const BoundaryNames                               &names,
-              const ExpressionConstants                         &constants)
+  build_mesh(dealii::Triangulation<dim> &tria,
+             const MeshParameters       &params,
+             const BoundaryNames        &names,
+             const ExpressionConstants  &constants)
   {
     const MeshGeneratorEntry *own =
       params.source == MeshParameters::Source::generator ?
@@ -280,13 +317,106 @@ namespace valvefsi
 
 
 
+  namespace
+  {
+    /// rank 0 builds the serial mesh; its input error is raised everywhere
+    template <int dim>
+    std::unique_ptr<dealii::Triangulation<dim>>
+    build_on_root(const MPI_Comm             comm,
+                  const MeshParameters      &params,
+                  const BoundaryNames       &names,
+                  const ExpressionConstants &constants)
+    {
+      // (p4est balances across vertices; the serial mesh does the same, so
+      // both paths refine to the same cells)
+      std::unique_ptr<dealii::Triangulation<dim>> serial;
+      std::string                                 error;
+      if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+        try
+          {
+            serial = std::make_unique<dealii::Triangulation<dim>>(
+              dealii::Triangulation<dim>::limit_level_difference_at_vertices);
+            build_mesh(*serial, params, names, constants);
+          }
+        catch (const std::exception &e)
+          {
+            error = e.what();
+            if (error.empty())
+              error = "Geometry: the mesh could not be built.";
+          }
+      error = dealii::Utilities::MPI::broadcast(comm, error, 0);
+      if (!error.empty())
+        throw InputError(error);
+      return serial;
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  std::unique_ptr<dealii::parallel::DistributedTriangulationBase<dim>>
+  create_mesh(const MPI_Comm             comm,
+              const MeshParameters      &params,
+              const BoundaryNames       &names,
+              const ExpressionConstants &constants)
+  {
+    if (params.kind == MeshParameters::Kind::distributed)
+      {
+        auto tria =
+          std::make_unique<dealii::parallel::distributed::Triangulation<dim>>(
+            comm);
+        build_mesh(*tria, params, names, constants);
+        return tria;
+      }
+
+    auto serial = build_on_root<dim>(comm, params, names, constants);
+    const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+    const auto         partitioner = params.partitioner;
+    // one group of all ranks: only rank 0 calls the two functions
+    const auto description = dealii::TriangulationDescription::Utilities::
+      create_description_from_triangulation_in_groups<dim, dim>(
+        [&serial](dealii::Triangulation<dim> &tria) {
+          tria.copy_triangulation(*serial);
+          serial.reset();
+        },
+        [partitioner](dealii::Triangulation<dim> &tria,
+                      const MPI_Comm              group,
+                      const unsigned int) {
+          const unsigned int n = dealii::Utilities::MPI::n_mpi_processes(group);
+          if (partitioner == MeshParameters::Partitioner::metis && n > 1)
+            dealii::GridTools::partition_triangulation(n, tria);
+          else
+            dealii::GridTools::partition_triangulation_zorder(n, tria);
+        },
+        comm,
+        n_ranks,
+        dealii::Triangulation<dim>::limit_level_difference_at_vertices);
+    auto tria =
+      std::make_unique<dealii::parallel::fullydistributed::Triangulation<dim>>(
+        comm);
+    tria->create_triangulation(description);
+    return tria;
+  }
+
+
+
   template void
-  create_mesh<2>(dealii::parallel::distributed::Triangulation<2> &,
+  build_mesh<2>(dealii::Triangulation<2> &,
+                const MeshParameters &,
+                const BoundaryNames &,
+                const ExpressionConstants &);
+  template void
+  build_mesh<3>(dealii::Triangulation<3> &,
+                const MeshParameters &,
+                const BoundaryNames &,
+                const ExpressionConstants &);
+  template std::unique_ptr<dealii::parallel::DistributedTriangulationBase<2>>
+  create_mesh<2>(const MPI_Comm,
                  const MeshParameters &,
                  const BoundaryNames &,
                  const ExpressionConstants &);
-  template void
-  create_mesh<3>(dealii::parallel::distributed::Triangulation<3> &,
+  template std::unique_ptr<dealii::parallel::DistributedTriangulationBase<3>>
+  create_mesh<3>(const MPI_Comm,
                  const MeshParameters &,
                  const BoundaryNames &,
                  const ExpressionConstants &);

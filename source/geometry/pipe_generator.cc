@@ -184,8 +184,7 @@ namespace valvefsi
 
   template <int dim>
   void
-  make_pipe(dealii::parallel::distributed::Triangulation<dim> &tria,
-            const PipeParameters                              &params)
+  make_pipe(dealii::Triangulation<dim> &tria, const PipeParameters &params)
   {
     check_input(dim == 3,
                 "Geometry",
@@ -258,11 +257,9 @@ namespace valvefsi
 
 
   template void
-  make_pipe<2>(dealii::parallel::distributed::Triangulation<2> &,
-               const PipeParameters &);
+  make_pipe<2>(dealii::Triangulation<2> &, const PipeParameters &);
   template void
-  make_pipe<3>(dealii::parallel::distributed::Triangulation<3> &,
-               const PipeParameters &);
+  make_pipe<3>(dealii::Triangulation<3> &, const PipeParameters &);
 
 
 
@@ -270,8 +267,7 @@ namespace valvefsi
   {
     template <int dim>
     void
-    make_artery(dealii::parallel::distributed::Triangulation<dim> &tria,
-                const MeshParameters                              &params)
+    make_artery(dealii::Triangulation<dim> &tria, const MeshParameters &params)
     {
       PipeParameters p = params.pipe;
       p.artery         = true;

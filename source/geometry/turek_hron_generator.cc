@@ -43,8 +43,7 @@ namespace valvefsi
 
   template <int dim>
   void
-  make_turek_hron(dealii::parallel::distributed::Triangulation<dim> &tria,
-                  const bool                                         with_wall)
+  make_turek_hron(dealii::Triangulation<dim> &tria, const bool with_wall)
   {
     check_input(dim == 2,
                 "Geometry",
@@ -185,11 +184,9 @@ namespace valvefsi
 
 
   template void
-  make_turek_hron<2>(dealii::parallel::distributed::Triangulation<2> &,
-                     const bool);
+  make_turek_hron<2>(dealii::Triangulation<2> &, const bool);
   template void
-  make_turek_hron<3>(dealii::parallel::distributed::Triangulation<3> &,
-                     const bool);
+  make_turek_hron<3>(dealii::Triangulation<3> &, const bool);
 
 
 

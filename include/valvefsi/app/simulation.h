@@ -43,6 +43,15 @@ namespace valvefsi
     void
     setup();
 
+    /**
+     * Write the scene's mesh (after its refinement) to the Gmsh file
+     * @p file with its material ids, and the boundary ids of its faces, as
+     * Source = file reads them back; curved manifolds are not written. One
+     * MPI rank only.
+     */
+    void
+    write_mesh(const std::string &file) const;
+
     /// Run the scene; returns an ExitCode and writes run.json.
     int
     run();
@@ -125,11 +134,12 @@ namespace valvefsi
     ExpressionConstants            constants;
     std::unique_ptr<BoundaryNames> boundary_names;
 
-    dealii::parallel::distributed::Triangulation<dim> triangulation;
-    dealii::TimerOutput                               timer;
-    std::unique_ptr<SceneContext<dim>>                context;
-    std::vector<std::unique_ptr<Component<dim>>>      components;
-    std::unique_ptr<FunctionalsWriter>                functionals_writer;
+    std::unique_ptr<dealii::parallel::DistributedTriangulationBase<dim>>
+                                                 triangulation;
+    dealii::TimerOutput                          timer;
+    std::unique_ptr<SceneContext<dim>>           context;
+    std::vector<std::unique_ptr<Component<dim>>> components;
+    std::unique_ptr<FunctionalsWriter>           functionals_writer;
 
     dealii::Timer      wall_timer;
     unsigned int       steps_done           = 0;

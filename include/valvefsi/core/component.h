@@ -49,11 +49,11 @@ namespace valvefsi
   template <int dim>
   struct SceneContext
   {
-    MPI_Comm                                           mpi_communicator;
-    dealii::parallel::distributed::Triangulation<dim> &triangulation;
-    const BoundaryNames                               &boundary_names;
-    const ExpressionConstants                         &constants;
-    const TimeParameters                              &time;
+    MPI_Comm                                             mpi_communicator;
+    dealii::parallel::DistributedTriangulationBase<dim> &triangulation;
+    const BoundaryNames                                 &boundary_names;
+    const ExpressionConstants                           &constants;
+    const TimeParameters                                &time;
     std::string          input_directory; ///< of the .prm
     std::string          output_directory;
     OutputFormat         output_format;

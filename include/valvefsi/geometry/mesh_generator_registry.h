@@ -1,7 +1,7 @@
 #ifndef valvefsi_geometry_mesh_generator_registry_h
 #define valvefsi_geometry_mesh_generator_registry_h
 
-#include <deal.II/distributed/tria.h>
+#include <deal.II/grid/tria.h>
 
 #include <valvefsi/core/input_file.h>
 
@@ -31,11 +31,9 @@ namespace valvefsi
     /// variant of the mesh has (e.g. with or without a solid region), so a
     /// name without a boundary id is not an error
     bool optional_surfaces = false;
-    std::function<void(dealii::parallel::distributed::Triangulation<2> &,
-                       const MeshParameters &)>
+    std::function<void(dealii::Triangulation<2> &, const MeshParameters &)>
       create_2d;
-    std::function<void(dealii::parallel::distributed::Triangulation<3> &,
-                       const MeshParameters &)>
+    std::function<void(dealii::Triangulation<3> &, const MeshParameters &)>
       create_3d;
   };
 

@@ -2,7 +2,7 @@
 #define valvefsi_geometry_pipe_generator_h
 
 #include <deal.II/base/parameter_handler.h>
-#include <deal.II/distributed/tria.h>
+#include <deal.II/grid/tria.h>
 
 namespace valvefsi
 {
@@ -51,8 +51,7 @@ namespace valvefsi
   /// Build the pipe (or artery) of @p params into @p tria (3D only).
   template <int dim>
   void
-  make_pipe(dealii::parallel::distributed::Triangulation<dim> &tria,
-            const PipeParameters                              &params);
+  make_pipe(dealii::Triangulation<dim> &tria, const PipeParameters &params);
 } // namespace valvefsi
 
 #endif

@@ -1,7 +1,7 @@
 #ifndef valvefsi_geometry_turek_hron_generator_h
 #define valvefsi_geometry_turek_hron_generator_h
 
-#include <deal.II/distributed/tria.h>
+#include <deal.II/grid/tria.h>
 
 namespace valvefsi
 {
@@ -26,8 +26,7 @@ namespace valvefsi
    */
   template <int dim>
   void
-  make_turek_hron(dealii::parallel::distributed::Triangulation<dim> &tria,
-                  const bool                                         with_wall);
+  make_turek_hron(dealii::Triangulation<dim> &tria, const bool with_wall);
 } // namespace valvefsi
 
 #endif
