@@ -203,6 +203,23 @@ valvefsi_test(NAME mpi/distance-stiffening-np2 LABEL quick NP 2 COMMAND
   --output-dir ${OUT}/distance-stiffening-np2 --b-np 2 --all 1e-8 --floor 1e-6)
 
 # --- LV pressure inflow and resistance outflow (Hsu et al. 2015 setup) -----
+# The elastic artery (prm/artery-lv-resistance.prm, conforming neo-Hookean
+# wall) over its first 10 ms: no fluid crosses the moving lumen, so the
+# flow through inflow and outflow balances the rate of the lumen's volume:
+# to the coupling and Newton tolerances at rho_inf = 0 (continuity at
+# t_{n+1}; observed 8e-9, 13 % before the mesh followed the wall's Newmark
+# relations), to O(dt^2) with the scene's rho_inf = 0.5 (observed 6.5e-4).
+valvefsi_test(NAME cardio/artery-mass-balance LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/mass_balance.py --exe ${EXE}
+  --prm ${PRM}/artery-lv-resistance.prm --output-dir ${OUT}/artery-mass-balance
+  --set Output/Format=none --set "Time/End time=0.01"
+  --set "Time/Spectral radius=0"
+  --flow "Q(inflow)" --flow "Q(outflow)" --tolerance 1e-6)
+valvefsi_test(NAME cardio/artery-lv-resistance LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/mass_balance.py --exe ${EXE}
+  --prm ${PRM}/artery-lv-resistance.prm --output-dir ${OUT}/artery-lv-resistance
+  --set "Time/End time=0.01" --set "Output/Interval=5"
+  --flow "Q(inflow)" --flow "Q(outflow)" --tolerance 2e-3)
 # The mean inflow pressure follows the LV table in mmHg x 1333.22 (0.2 %;
 # backflow stabilization off at the inflow, where it adds about
 # gamma rho (u.n)^2); the outflow pressure follows p0 + R Q (0.1 %).
@@ -239,6 +256,19 @@ valvefsi_test(NAME mesh/pipe-wall-motion-projection LABEL quick COMMAND
   --b-set "Mesh motion/Projection vectors=8"
   --output-dir ${OUT}/pipe-wall-motion-projection --all 1e-8 --floor 1e-3
   --counter "mesh motion CG iterations:0.2")
+# What a scene builds (--validate; doc/scenes.md): a mesh motion with fixed
+# boundaries reports that it solves nothing, a moving one its elastic
+# displacement field.
+valvefsi_test(NAME scene/report-mesh-motion LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_report.py --exe ${EXE}
+  --prm ${TPRM}/pipe-wall-motion.prm
+  --set "Mesh motion/Boundary conditions/wall/Type=fixed"
+  --expect "mesh motion|static: no boundary moves" --expect "fluid|fixed mesh")
+valvefsi_test(NAME scene/report-moving-mesh LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_report.py --exe ${EXE}
+  --prm ${TPRM}/pipe-wall-motion.prm
+  --expect "mesh motion|elastic displacement"
+  --expect "fluid|ALE on the moving mesh" --absent "wall")
 # A mesh motion whose boundaries do not move solves nothing, and the fluid
 # takes its fixed-mesh path: the same flow rates as the scene without mesh
 # motion, to round-off.

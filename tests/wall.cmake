@@ -88,6 +88,26 @@ valvefsi_test(NAME fsi/lame-tube-np2 LABEL quick NP 2 COMMAND
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${TPRM}/lame-tube.prm
   --set "Time/End time=0.02"
   --output-dir ${OUT}/lame-tube-np2 --b-np 2 --all 1e-6 --floor 1e-5)
+# The tube's fluid volume balances the flow through its ends (rho_inf = 0,
+# the mesh motion iterated with the fluid-wall solve to 1e-8: to the solver
+# tolerances, observed 1.6e-9; 2.2e-5 with the scene's one pass, which
+# leaves the mesh one solve behind the wall; 30 % off before the mesh
+# velocity on the wall followed the wall's Newmark relations). --validate reports the pressure
+# unknowns of no fluid cell held at zero: Q2, 2 wall cells across, 4 node
+# layers off the lumen x 16 nodes around x 5 along = 320.
+valvefsi_test(NAME fsi/lame-tube-mass-balance LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/mass_balance.py --exe ${EXE}
+  --prm ${TPRM}/lame-tube.prm --output-dir ${OUT}/lame-tube-mass-balance
+  --set "Time/End time=0.01" --set "Time/Spectral radius=0"
+  --set "Fluid/Functionals/Flow rate boundaries=inflow, outflow"
+  --set "Scene/Coupling/Iterations=10" --set "Scene/Coupling/Tolerance=1e-8"
+  --flow "Q(inflow)" --flow "Q(outflow)" --tolerance 1e-6)
+valvefsi_test(NAME scene/report-conforming-wall LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_report.py --exe ${EXE}
+  --prm ${TPRM}/lame-tube.prm
+  --expect "fluid|320 unknowns of no fluid cell"
+  --expect "wall|no DoFs of its own"
+  --expect "mesh motion|following the wall")
 # The same conforming fluid-wall-mesh scene on a mesh file: --write-mesh
 # writes the generated tube (with its wall's material id and the boundary
 # ids of inflow, outflow, outer surface and rings), then the fully

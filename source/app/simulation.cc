@@ -191,6 +191,9 @@ namespace valvefsi
     for (const auto &c : components)
       for (const auto &n : c->counters())
         counters.add(n.first, n.second);
+    JsonObject built;
+    for (const auto &d : component_descriptions())
+      built.add(d.first, d.second);
 
     const JsonObject final_values = final_functionals_json();
 
@@ -219,6 +222,7 @@ namespace valvefsi
               triangulation->n_levels() > 0 ?
                 triangulation->n_global_active_cells() :
                 0));
+    run.add("components", built);
     run.add("dofs", dofs_json);
     run.add("nonlinear_iterations",
             static_cast<unsigned long long>(nonlinear_iterations));
@@ -602,6 +606,18 @@ namespace valvefsi
 
 
   template <int dim>
+  std::vector<std::pair<std::string, std::string>>
+  Simulation<dim>::component_descriptions() const
+  {
+    std::vector<std::pair<std::string, std::string>> d;
+    for (const auto &c : components)
+      d.emplace_back(c->name(), c->description());
+    return d;
+  }
+
+
+
+  template <int dim>
   void
   Simulation<dim>::write_mesh(const std::string &file) const
   {
@@ -667,10 +683,16 @@ namespace valvefsi
           else if (cl.validate_only)
             {
               if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-                std::cout << "valvefsi: " << input.filename()
-                          << " is valid (parameters, mesh, boundary "
-                             "conditions and functionals checked)."
-                          << std::endl;
+                {
+                  std::cout << "valvefsi: " << input.filename()
+                            << " is valid (parameters, mesh, boundary "
+                               "conditions and functionals checked)."
+                            << std::endl;
+                  // what the scene builds (doc/scenes.md)
+                  for (const auto &d : simulation.component_descriptions())
+                    std::cout << "  " << d.first << ": " << d.second
+                              << std::endl;
+                }
             }
           else
             code = simulation.run();

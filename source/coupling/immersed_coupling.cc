@@ -382,6 +382,20 @@ namespace valvefsi
 
 
   template <int dim>
+  std::string
+  ImmersedCoupling<dim>::description() const
+  {
+    return std::to_string(surface != nullptr ? surface->n_immersed_points() :
+                                               0ULL) +
+           " shell quadrature points located in the fluid cells; penalties "
+           "tau_TAN, tau_NOR" +
+           std::string(params.multiplier ? ", normal multiplier" : "") +
+           ", tau_M scaled by s_shell in the band";
+  }
+
+
+
+  template <int dim>
   std::map<std::string, double>
   ImmersedCoupling<dim>::phase_times() const
   {

@@ -259,6 +259,33 @@ namespace valvefsi
 
 
   template <int dim>
+  std::string
+  FluidComponent<dim>::description() const
+  {
+    const std::string k = std::to_string(params.degree);
+    std::string       d =
+      "velocity-pressure Q" + k + "/Q" + k + ", " +
+      std::to_string(solver ? solver->n_dofs() : 0ULL) + " DoFs; " +
+      (kinematics != nullptr ? "ALE on the moving mesh" : "fixed mesh");
+    if (wall != nullptr)
+      d += "; conforming wall: one velocity field on fluid and wall cells, " +
+           std::to_string(solver ? solver->n_zero_dofs() : 0ULL) +
+           " unknowns of no fluid cell (pressure; fixed region) held at "
+           "zero";
+    if (!cell_terms.empty())
+      d += "; " + std::to_string(cell_terms.size()) + " immersed cell term(s)";
+    d += "; linear solver: " +
+         std::string(
+           linear_params.solver == LinearSolverParameters::Solver::direct ?
+             "direct" :
+             "GMRES + " +
+               LinearSolverParameters::name(linear_params.preconditioner));
+    return d;
+  }
+
+
+
+  template <int dim>
   std::map<std::string, double>
   FluidComponent<dim>::phase_times() const
   {

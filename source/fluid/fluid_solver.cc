@@ -13,6 +13,7 @@
 #include <valvefsi/linear_algebra/newton_solver.h>
 #include <valvefsi/linear_algebra/trilinos_setup.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace valvefsi
@@ -106,7 +107,13 @@ namespace valvefsi
                                                     owned,
                                                     relevant,
                                                     context.mpi_communicator);
-    wall_zero_dofs = classification.zero_dofs();
+    wall_zero_dofs   = classification.zero_dofs();
+    n_wall_zero_dofs = dealii::Utilities::MPI::sum(
+      static_cast<unsigned long long>(
+        std::count_if(wall_zero_dofs.begin(),
+                      wall_zero_dofs.end(),
+                      [this](const auto i) { return owned.is_element(i); })),
+      context.mpi_communicator);
     non_wall_local = classification.non_wall_owned_positions();
 
     // Boundaries without fluid faces belong to the wall: the fluid drops

@@ -390,7 +390,7 @@ namespace valvefsi
     // made in initialize(), after every component's setup)
     if (wall == nullptr)
       make_homogeneous_constraints();
-    for (auto *v : {&d_old, &d_new, &v_old, &v_new, &work})
+    for (auto *v : {&d_old, &d_new, &v_old, &v_new, &a_old, &a_new, &work})
       v->reinit(owned, comm);
     for (auto *v : {&d_current, &v_current, &d_step, &v_step, &d_base})
       v->reinit(owned, relevant, comm);
@@ -752,6 +752,8 @@ namespace valvefsi
       v_new = 0;
     d_old = d_new;
     v_old = v_new;
+    a_old = 0; // (the fluid's initial rate on a conforming wall is zero too)
+    a_new = 0;
     // (the initial data were solved on the undeformed mesh, where d_old = 0)
     base_assembled = d_old.linfty_norm() == 0.0;
     update_geometry(nullptr);
@@ -811,12 +813,35 @@ namespace valvefsi
     if (!moves())
       return report;
     dealii::Timer timer;
-    // v_{n+1} = (d_{n+1} - d_n) / (gamma dt) - (1 - gamma) / gamma v_n
-    const double gamma = step.scheme.gamma;
-    v_new              = d_new;
-    v_new -= d_old;
-    v_new *= 1.0 / (gamma * step.dt);
-    v_new.add(-(1.0 - gamma) / gamma, v_old);
+    const double  gamma = step.scheme.gamma;
+    const double  dt    = step.dt;
+    if (wall != nullptr)
+      {
+        // Following a conforming wall: the Newmark relations by which the
+        // fluid-wall system integrates the wall's displacement from its
+        // velocity u and rate a,
+        //   d_{n+1} = d_n + dt v_n + dt^2 ((1/2 - beta) a_n + beta a_{n+1}),
+        //   v_{n+1} = v_n + dt ((1 - gamma) a_n + gamma a_{n+1}),
+        // so that on the wall's nodes the mesh velocity is the wall's
+        // velocity, which is the fluid's on the interface: no fluid crosses
+        // the moving interface (the first-order relation below would give
+        // v_{n+1} = u_{n+1} - dt a_n / 2 there at rho_inf = 0).
+        const double beta = step.scheme.beta;
+        a_new             = d_new;
+        a_new -= d_old;
+        a_new.add(-dt, v_old, -dt * dt * (0.5 - beta), a_old);
+        a_new *= 1.0 / (beta * dt * dt);
+        v_new = v_old;
+        v_new.add(dt * (1.0 - gamma), a_old, dt * gamma, a_new);
+      }
+    else
+      {
+        // v_{n+1} = (d_{n+1} - d_n) / (gamma dt) - (1 - gamma) / gamma v_n
+        v_new = d_new;
+        v_new -= d_old;
+        v_new *= 1.0 / (gamma * dt);
+        v_new.add(-(1.0 - gamma) / gamma, v_old);
+      }
     update_geometry(&step);
     const auto worst  = minimum_jacobian_ratio();
     current_min_ratio = worst.first;
@@ -866,6 +891,7 @@ namespace valvefsi
   {
     d_old          = d_new;
     v_old          = v_new;
+    a_old          = a_new;
     base_assembled = false;
   }
 
@@ -877,6 +903,7 @@ namespace valvefsi
   {
     d_new = d_old;
     v_new = v_old;
+    a_new = a_old;
     update_geometry(nullptr);
     current_min_ratio = minimum_jacobian_ratio().first;
   }
@@ -940,7 +967,9 @@ namespace valvefsi
   MeshMotionComponent<dim>::functionals(const TimeStepInfo &)
   {
     // Volume and its rate int div v dx = int v.n ds of the configuration
-    // at t_{n+1}.
+    // at t_{n+1}, over the fluid's cells: following a conforming wall, its
+    // cells are left out (the solid's volume changes too, so only the
+    // fluid's balances the flow through the fluid's boundaries).
     const dealii::QGauss<dim>                quadrature(params.degree + 1);
     dealii::FEValues<dim>                    fv(*current_mapping,
                              *fe,
@@ -951,7 +980,8 @@ namespace valvefsi
     std::vector<double>                      div(quadrature.size());
     double                                   volume = 0, rate = 0;
     for (const auto &cell : dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
+      if (cell->is_locally_owned() &&
+          (wall == nullptr || !wall->is_wall_cell(cell->material_id())))
         {
           fv.reinit(cell);
           fv[displacement].get_function_divergences(v_current, div);
@@ -1006,6 +1036,24 @@ namespace valvefsi
   {
     // (a mesh that never moves solves for nothing)
     return {{"mesh motion", moves() ? dofs.n_dofs() : 0}};
+  }
+
+
+
+  template <int dim>
+  std::string
+  MeshMotionComponent<dim>::description() const
+  {
+    if (!moves())
+      return "static: no boundary moves and there is no wall to follow, "
+             "nothing is solved (the fluid takes its fixed-mesh path)";
+    const std::string field = "displacement Q" + std::to_string(params.degree) +
+                              ", " + std::to_string(dofs.n_dofs()) + " DoFs";
+    if (prescribed)
+      return "prescribed " + field + ", interpolated every step";
+    return "elastic " + field + ", one CG solve per step and coupling pass" +
+           (wall != nullptr ? ", following the wall" :
+                              ", driven by its moving boundaries");
   }
 
 

@@ -242,25 +242,7 @@ namespace valvefsi
       output = std::make_unique<ShellOutput>(context.output_directory, "shell");
 
       if (is_root && context.verbosity >= 1)
-        {
-          unsigned int p_min = 100, p_max = 0;
-          for (unsigned int k = 0; k < shell_model.n_patches(); ++k)
-            for (unsigned int d = 0; d < 2; ++d)
-              {
-                p_min = std::min(p_min, shell_model.patch(k).knots(d).degree());
-                p_max = std::max(p_max, shell_model.patch(k).knots(d).degree());
-              }
-          std::cout << "shell: " << shell_model.n_patches() << " patch(es), "
-                    << shell_model.elements().size() << " elements of degree "
-                    << p_min
-                    << (p_max != p_min ? "-" + std::to_string(p_max) :
-                                         std::string())
-                    << ", " << shell_model.n_nodes() << " control points, " << n
-                    << " DoFs (" << constraints->n_constrained()
-                    << " constrained), " << shell_model.n_quadrature_points()
-                    << " Gauss points" << (params.linear ? ", linear" : "")
-                    << (params.dynamic ? ", dynamic" : ", static") << std::endl;
-        }
+        std::cout << "shell: " << description() << std::endl;
     }
 
 
@@ -1031,6 +1013,34 @@ namespace valvefsi
     ShellComponent<dim>::n_dofs() const
     {
       return {{"shell", shell_model.n_dofs()}};
+    }
+
+
+
+    template <int dim>
+    std::string
+    ShellComponent<dim>::description() const
+    {
+      unsigned int p_min = 100, p_max = 0;
+      for (unsigned int k = 0; k < shell_model.n_patches(); ++k)
+        for (unsigned int d = 0; d < 2; ++d)
+          {
+            p_min = std::min(p_min, shell_model.patch(k).knots(d).degree());
+            p_max = std::max(p_max, shell_model.patch(k).knots(d).degree());
+          }
+      std::ostringstream s;
+      s << shell_model.n_patches() << " patch(es), "
+        << shell_model.elements().size() << " elements of degree " << p_min
+        << (p_max != p_min ? "-" + std::to_string(p_max) : std::string())
+        << ", " << shell_model.n_nodes() << " control points, "
+        << shell_model.n_dofs() << " DoFs ("
+        << (constraints ? constraints->n_constrained() : 0U)
+        << " constrained), " << shell_model.n_quadrature_points()
+        << " Gauss points" << (params.linear ? ", linear" : "")
+        << (params.dynamic ? ", dynamic" : ", static")
+        << (params.contact ? ", contact" : "")
+        << "; solved whole on every rank";
+      return s.str();
     }
 
 

@@ -423,6 +423,26 @@ namespace valvefsi
 
 
   template <int dim>
+  std::string
+  WallComponent<dim>::description() const
+  {
+    std::string ids;
+    for (const auto id : wall_ids)
+      ids += (ids.empty() ? "" : " ") + std::to_string(id);
+    if (!solver)
+      return params.material + " solid on material id(s) " + ids +
+             ", conforming: solved with the fluid in one Newton system (no "
+             "DoFs of its own), its displacement integrated from the shared "
+             "velocity";
+    return params.material + " solid, displacement Q" +
+           std::to_string(solver->dof_handler().get_fe().degree) + ", " +
+           std::to_string(solver->n_dofs()) + " DoFs, its own Newton solve" +
+           (with_fluid ? " (material id(s) " + ids + ")" : "");
+  }
+
+
+
+  template <int dim>
   std::map<std::string, double>
   WallComponent<dim>::phase_times() const
   {

@@ -43,6 +43,11 @@ namespace valvefsi
     void
     setup();
 
+    /// (component name, what it builds and how it runs) in scene order,
+    /// after setup(); not collective
+    std::vector<std::pair<std::string, std::string>>
+    component_descriptions() const;
+
     /**
      * Write the scene's mesh (after its refinement) to the Gmsh file
      * @p file with its material ids, and the boundary ids of its faces, as

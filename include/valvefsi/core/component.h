@@ -227,6 +227,17 @@ namespace valvefsi
       return "";
     }
 
+    /**
+     * What this component builds and how it runs, as decided in connect()
+     * and setup(): one line for `--validate` and run.json "components"
+     * (doc/scenes.md). Not collective; empty: nothing to say.
+     */
+    virtual std::string
+    description() const
+    {
+      return "";
+    }
+
     /// Degrees of freedom per field, for run.json.
     virtual std::map<std::string, unsigned long long>
     n_dofs() const = 0;

@@ -78,6 +78,9 @@ namespace valvefsi
     std::map<std::string, unsigned long long>
     n_dofs() const override;
 
+    std::string
+    description() const override;
+
     std::map<std::string, double>
     phase_times() const override;
 

@@ -176,6 +176,14 @@ namespace valvefsi
     unsigned long long
     n_dofs() const;
 
+    /// Unknowns with zero lines (a conforming wall's pressure on no fluid
+    /// cell, its fixed region), over all ranks.
+    unsigned long long
+    n_zero_dofs() const
+    {
+      return n_wall_zero_dofs;
+    }
+
     /// Time of state().
     double
     time() const;
@@ -362,6 +370,7 @@ namespace valvefsi
     /// zero lines of the wall: pressure unknowns of no fluid cell and the
     /// velocity unknowns of Wall/Fixed region
     std::vector<dealii::types::global_dof_index> wall_zero_dofs;
+    unsigned long long                           n_wall_zero_dofs = 0;
     std::vector<unsigned int> non_wall_local; ///< owned, on no wall cell
     dealii::TrilinosWrappers::MPI::Vector wall_d_old, wall_d_new;
     dealii::TrilinosWrappers::MPI::Vector wall_d_step, wall_d_current;

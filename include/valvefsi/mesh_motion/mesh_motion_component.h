@@ -126,6 +126,9 @@ namespace valvefsi
     std::map<std::string, unsigned long long>
     n_dofs() const override;
 
+    std::string
+    description() const override;
+
     std::map<std::string, double>
     phase_times() const override;
 
@@ -242,8 +245,9 @@ namespace valvefsi
                           dealii::types::global_dof_index>>
       wall_dofs;
 
-    // owned
-    dealii::TrilinosWrappers::MPI::Vector d_old, d_new, v_old, v_new, work;
+    // owned (a: the mesh acceleration, following a conforming wall only)
+    dealii::TrilinosWrappers::MPI::Vector d_old, d_new, v_old, v_new, a_old,
+      a_new, work;
     // ghosted
     dealii::TrilinosWrappers::MPI::Vector d_current, v_current, d_step, v_step,
       d_base;

@@ -76,6 +76,9 @@ namespace valvefsi
       step_summary() const override;
       std::map<std::string, unsigned long long>
       n_dofs() const override;
+
+      std::string
+      description() const override;
       std::map<std::string, double>
       phase_times() const override;
 
