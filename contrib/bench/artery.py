@@ -3,19 +3,21 @@
 neo-Hookean wall, LV pressure inflow, resistance outflow, mesh motion) over
 three refinements, with the fluid+wall system solved
 
-- by the defaults (GMRES with 'auto', the monolithic AMG for a transient
-  scene),
+- by the sparse direct solve (MUMPS; the conforming-FSI tests' setting, the
+  baseline),
+- by GMRES with 'auto' (the monolithic AMG for a transient scene),
 - by GMRES with the block preconditioner (velocity ILU; the wall's
   velocity is in the velocity block),
-- by GMRES with ILU,
-- by the sparse direct solve the conforming-FSI tests use (the baseline),
+- by GMRES with ILU(1) and ILU(3) (the scene's setting), and with the block
+  preconditioner on ILU(3),
 
 each for the first STEPS steps of systole from the same state, on one rank:
-GMRES iterations per Newton step (and their growth per refinement), Newton
-iterations, wall time per step, peak memory per DoF, and the difference of
-the outflow rate and of the wall displacement from the direct solve. The
-finest level is repeated on 2 ranks for the defaults and the block
-preconditioner.
+status, Newton iterations per step, GMRES iterations per Newton step (and
+their growth per refinement), wall time per step, peak memory per DoF, and
+the difference of the outflow rate and of the wall displacement from the
+direct solve. ILU(3) and the block preconditioner on it run on all three
+levels, the others on the two coarser ones (they stagnate from refinement 1
+on).
 
 Writes doc/benchmarks/artery.md.
 
@@ -31,10 +33,17 @@ import bench_common as bc  # noqa: E402
 PRM = os.path.join(bc.ROOT, "prm", "artery-lv-resistance.prm")
 L = "Fluid/Linear solver/"
 CONFIGS = {"direct (baseline)": [L + "Solver=direct"],
-           "default (auto: monolithic AMG)": [],
-           "block, velocity ILU": [L + "Preconditioner=block"],
-           "ilu": [L + "Preconditioner=ilu"]}
-STEPS = 5
+           "GMRES + auto (monolithic AMG)": [L + "Solver=gmres"],
+           "GMRES + block, velocity ILU": [L + "Solver=gmres", L + "Preconditioner=block"],
+           "GMRES + ilu": [L + "Solver=gmres", L + "Preconditioner=ilu"],
+           "GMRES + ilu, fill 3": [L + "Solver=gmres", L + "Preconditioner=ilu",
+                                   L + "ILU fill=3"],
+           "GMRES + block, velocity ILU fill 3": [L + "Solver=gmres",
+                                                  L + "Preconditioner=block",
+                                                  L + "ILU fill=3"]}
+ALL_LEVELS = ("direct (baseline)", "GMRES + ilu, fill 3",
+              "GMRES + block, velocity ILU fill 3")
+STEPS = 3
 DT = 0.001
 
 
@@ -54,7 +63,9 @@ def main():
     for ref in refs:
         base = None
         for cfg in CONFIGS:
-            for np_ in ((1, 2) if ref == refs[-1] and cfg in list(CONFIGS)[1:3] else (1,)):
+            if ref == 2 and cfg not in ALL_LEVELS:
+                continue
+            for np_ in (1,):
                 info, rows = one(cfg, ref, np_)
                 last = rows[-1] if rows else {}
                 if cfg.startswith("direct"):
@@ -78,7 +89,7 @@ def main():
                 print(" | ".join(str(c) for c in table_rows[-1]), flush=True)
     growth = []
     for cfg in list(CONFIGS)[1:]:
-        its = [per_newton[(cfg, r)] for r in refs]
+        its = [per_newton[(cfg, r)] for r in refs if (cfg, r) in per_newton]
         growth.append([cfg] + ["%.1f" % x for x in its] +
                       [" → ".join("%.2f" % (its[i + 1] / its[i]) for i in range(len(its) - 1))])
     md = "# 3D elastic artery: iterative fluid–wall solves over refinements\n\n"
@@ -93,8 +104,18 @@ def main():
                     "Newton / step", "GMRES / Newton", "wall time / step [s]",
                     "peak memory [KB/DoF]", "ΔQ(outflow)", "Δu_x(mid)"], table_rows)
     md += "\nGMRES iterations per Newton step on one rank, and their growth per refinement:\n\n"
-    md += bc.table(["preconditioner"] + ["refinement %d" % r for r in refs] + ["growth"],
-                   growth)
+    md += bc.table(["preconditioner", "refinements measured", "GMRES / Newton", "growth"],
+                   [[g[0], len(g) - 2, " → ".join(g[1:-1]), g[-1]] for g in growth])
+    md += ("\nWhat the table says: on the coarsest level every solver reaches the direct "
+           "solve's flow rate and wall displacement. From refinement 1 on, the monolithic "
+           "AMG, ILU(1) and the block preconditioner on ILU(1) stagnate at the GMRES limit "
+           "of 1,000 iterations inside the first step: the thin wall (0.15 cm, one cell "
+           "across) is stiff, E = 1e7 against the fluid's rho/dt = 1e3, and nearly "
+           "incompressible (nu = 0.45), and one level of fill does not capture its "
+           "coupling. ILU(3) does, at every level, and is several times faster than the "
+           "direct solve, so the scene uses it. Its GMRES iterations still grow about 2x "
+           "per refinement; a wall block of its own (elasticity AMG with the rigid-body "
+           "modes) is the next step for larger meshes.\n")
     bc.write_doc("artery.md", md)
 
 
