@@ -32,18 +32,18 @@ import bench_common as bc  # noqa: E402
 
 PRM = os.path.join(bc.ROOT, "prm", "artery-lv-resistance.prm")
 L = "Fluid/Linear solver/"
+G = [L + "Solver=gmres"]
 CONFIGS = {"direct (baseline)": [L + "Solver=direct"],
-           "GMRES + auto (monolithic AMG)": [L + "Solver=gmres"],
-           "GMRES + block, velocity ILU": [L + "Solver=gmres", L + "Preconditioner=block"],
-           "GMRES + ilu": [L + "Solver=gmres", L + "Preconditioner=ilu"],
-           "GMRES + ilu, fill 3": [L + "Solver=gmres", L + "Preconditioner=ilu",
-                                   L + "ILU fill=3"],
-           "GMRES + block, velocity ILU fill 3": [L + "Solver=gmres",
-                                                  L + "Preconditioner=block",
-                                                  L + "ILU fill=3"]}
-ALL_LEVELS = ("direct (baseline)", "GMRES + ilu, fill 3",
+           "GMRES + auto (monolithic AMG)": G + [L + "Preconditioner=auto"],
+           "GMRES + block, velocity ILU": G + [L + "Preconditioner=block", L + "ILU fill=1"],
+           "GMRES + ilu": G + [L + "Preconditioner=ilu", L + "ILU fill=1"],
+           "GMRES + ilu, fill 3 (the scene's)": G + [L + "Preconditioner=ilu", L + "ILU fill=3"],
+           "GMRES + block, velocity ILU fill 3": G + [L + "Preconditioner=block",
+                                                      L + "ILU fill=3"]}
+ALL_LEVELS = ("direct (baseline)", "GMRES + ilu, fill 3 (the scene's)",
               "GMRES + block, velocity ILU fill 3")
 STEPS = 3
+TIMEOUT = 300  # seconds per run
 DT = 0.001
 
 
@@ -51,7 +51,8 @@ def one(cfg, ref, np_):
     sets = CONFIGS[cfg] + ["Geometry/Global refinement=%d" % ref,
                            "Time/End time=%g" % (STEPS * DT)]
     tag = "artery-%d-%s-np%d" % (ref, "".join(c for c in cfg if c.isalnum()), np_)
-    info, rows = bc.run(PRM, sets, os.path.join(bc.WORK, tag), np_=np_, allow_diverged=True)
+    info, rows = bc.run(PRM, sets, os.path.join(bc.WORK, tag), np_=np_, allow_diverged=True,
+                        timeout=TIMEOUT)
     return info, rows
 
 
@@ -67,8 +68,13 @@ def main():
                 continue
             for np_ in (1,):
                 info, rows = one(cfg, ref, np_)
+                if info is None:
+                    table_rows.append([ref, "-", cfg, np_, "stopped after %d s" % TIMEOUT]
+                                      + ["-"] * 6)
+                    print(" | ".join(str(c) for c in table_rows[-1]), flush=True)
+                    continue
                 last = rows[-1] if rows else {}
-                if cfg.startswith("direct"):
+                if cfg.startswith("direct") or base is None:
                     base = last
                 n = max(1, info["nonlinear_iterations"])
                 it = info["linear_iterations"] / n
@@ -98,8 +104,9 @@ def main():
            "following the wall), %d steps of dt = %g s from the start of systole, "
            "`Geometry/Global refinement` 0, 1, 2. 'Newton / step' counts the fluid+wall "
            "Newton iterations of all coupling passes. Differences are relative to the "
-           "direct solve at the last step. One run each.\n\n"
-           % (time.strftime("%Y-%m-%d"), bc.machine(), time.time() - t0, STEPS, DT))
+           "direct solve at the last step (where it did not finish within the time limit of "
+           "%d s, to the first solver that did). One run each.\n\n"
+           % (time.strftime("%Y-%m-%d"), bc.machine(), time.time() - t0, STEPS, DT, TIMEOUT))
     md += bc.table(["refinement", "DoFs", "fluid+wall solver", "np", "status (steps)",
                     "Newton / step", "GMRES / Newton", "wall time / step [s]",
                     "peak memory [KB/DoF]", "ΔQ(outflow)", "Δu_x(mid)"], table_rows)

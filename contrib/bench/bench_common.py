@@ -15,18 +15,22 @@ MPIEXEC = os.environ.get("VALVEFSI_MPIEXEC", "mpirun")
 WORK = os.environ.get("VALVEFSI_BENCH_DIR", os.path.join(ROOT, "output", "bench"))
 
 
-def run(prm, sets, outdir, np_=1, allow_diverged=False):
+def run(prm, sets, outdir, np_=1, allow_diverged=False, timeout=None):
     """One run; returns (run.json dict, list of csv rows). With
     allow_diverged, a run that stops as 'diverged' (run.json written) is
-    returned too; its info["status"] says so."""
+    returned too; its info["status"] says so. A run longer than timeout
+    seconds is stopped and returns (None, [])."""
     if os.path.isdir(outdir):
         shutil.rmtree(outdir)
     cmd = ([MPIEXEC, "-np", str(np_)] if np_ > 1 else []) + [EXE, "--output-dir", outdir]
     for s in sets + ["Scene/Verbosity=quiet", "Output/Format=none"]:
         cmd += ["--set", s]
     cmd.append(prm)
-    proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          universal_newlines=True)
+    try:
+        proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                              universal_newlines=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, []
     diverged = False
     if proc.returncode != 0 and allow_diverged:
         try:
