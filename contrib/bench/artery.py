@@ -47,7 +47,7 @@ TIMEOUT = 300  # seconds per run
 DT = 0.001
 
 
-def one(cfg, ref, np_):
+def one(cfg, ref, np_=1):
     sets = CONFIGS[cfg] + ["Geometry/Global refinement=%d" % ref,
                            "Time/End time=%g" % (STEPS * DT)]
     tag = "artery-%d-%s-np%d" % (ref, "".join(c for c in cfg if c.isalnum()), np_)
@@ -66,33 +66,31 @@ def main():
         for cfg in CONFIGS:
             if ref == 2 and cfg not in ALL_LEVELS:
                 continue
-            for np_ in (1,):
-                info, rows = one(cfg, ref, np_)
-                if info is None:
-                    table_rows.append([ref, "-", cfg, np_, "stopped after %d s" % TIMEOUT]
-                                      + ["-"] * 6)
-                    print(" | ".join(str(c) for c in table_rows[-1]), flush=True)
-                    continue
-                last = rows[-1] if rows else {}
-                if cfg.startswith("direct") or base is None:
-                    base = last
-                n = max(1, info["nonlinear_iterations"])
-                it = info["linear_iterations"] / n
-                if np_ == 1:
-                    per_newton[(cfg, ref)] = it
-                dq = abs(float(last["Q(outflow)"]) - float(base["Q(outflow)"])) / abs(
-                    float(base["Q(outflow)"])) if last and base else float("nan")
-                du = abs(float(last["ux(mid)"]) - float(base["ux(mid)"])) / abs(
-                    float(base["ux(mid)"])) if last and base else float("nan")
-                dofs = info["dofs"]["total"]
-                table_rows.append([
-                    ref, dofs, cfg, np_, "%s (%d)" % (info["status"], info["steps"]),
-                    "%.1f" % (n / max(1, info["steps"])),
-                    "-" if cfg.startswith("direct") else "%.1f" % it,
-                    "%.2f" % (info["wall_time"] / max(1, info["steps"])),
-                    "%.1f" % (1024 * info["peak_memory_MB_total"] / dofs),
-                    "%.1e" % dq, "%.1e" % du])
+            info, rows = one(cfg, ref)
+            if info is None:
+                table_rows.append([ref, "-", cfg, 1, "stopped after %d s" % TIMEOUT]
+                                  + ["-"] * 6)
                 print(" | ".join(str(c) for c in table_rows[-1]), flush=True)
+                continue
+            last = rows[-1] if rows else {}
+            if cfg.startswith("direct") or base is None:
+                base = last
+            n = max(1, info["nonlinear_iterations"])
+            it = info["linear_iterations"] / n
+            per_newton[(cfg, ref)] = it
+            dq = abs(float(last["Q(outflow)"]) - float(base["Q(outflow)"])) / abs(
+                float(base["Q(outflow)"])) if last and base else float("nan")
+            du = abs(float(last["ux(mid)"]) - float(base["ux(mid)"])) / abs(
+                float(base["ux(mid)"])) if last and base else float("nan")
+            dofs = info["dofs"]["total"]
+            table_rows.append([
+                ref, dofs, cfg, 1, "%s (%d)" % (info["status"], info["steps"]),
+                "%.1f" % (n / max(1, info["steps"])),
+                "-" if cfg.startswith("direct") else "%.1f" % it,
+                "%.2f" % (info["wall_time"] / max(1, info["steps"])),
+                "%.1f" % (1024 * info["peak_memory_MB_total"] / dofs),
+                "%.1e" % dq, "%.1e" % du])
+            print(" | ".join(str(c) for c in table_rows[-1]), flush=True)
     growth = []
     for cfg in list(CONFIGS)[1:]:
         its = [per_newton[(cfg, r)] for r in refs if (cfg, r) in per_newton]

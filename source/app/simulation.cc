@@ -621,7 +621,7 @@ namespace valvefsi
   void
   Simulation<dim>::write_mesh(const std::string &file) const
   {
-    if (file.size() < 4 || file.compare(file.size() - 4, 4, ".msh") != 0)
+    if (!ends_with(file, ".msh"))
       throw InputError("--write-mesh writes Gmsh files; the file name '" +
                        file + "' must end in .msh.");
     if (dealii::Utilities::MPI::n_mpi_processes(comm) != 1)

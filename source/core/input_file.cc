@@ -55,6 +55,16 @@ namespace valvefsi
 
 
 
+  bool
+  ends_with(const std::string &name, const std::string &suffix)
+  {
+    return name.size() >= suffix.size() &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) ==
+             0;
+  }
+
+
+
   std::vector<std::string>
   split_path(const std::string &path)
   {

@@ -9,6 +9,7 @@
 #include <deal.II/grid/tria_description.h>
 
 #include <valvefsi/core/input_error.h>
+#include <valvefsi/core/input_file.h>
 #include <valvefsi/geometry/mesh_factory.h>
 #include <valvefsi/geometry/mesh_generator_registry.h>
 
@@ -164,13 +165,6 @@ namespace valvefsi
 
   namespace
   {
-    bool
-    ends_with(const std::string &s, const std::string &suffix)
-    {
-      return s.size() >= suffix.size() &&
-             s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-    }
-
     template <int dim>
     void
     read_mesh_file(dealii::Triangulation<dim> &tria, const std::string &file)
@@ -376,7 +370,7 @@ namespace valvefsi
     const auto description = dealii::TriangulationDescription::Utilities::
       create_description_from_triangulation_in_groups<dim, dim>(
         [&serial](dealii::Triangulation<dim> &tria) {
-          tria.copy_triangulation(*serial);
+          tria = std::move(*serial);
           serial.reset();
         },
         [partitioner](dealii::Triangulation<dim> &tria,

@@ -1051,9 +1051,10 @@ namespace valvefsi
                               ", " + std::to_string(dofs.n_dofs()) + " DoFs";
     if (prescribed)
       return "prescribed " + field + ", interpolated every step";
-    return "elastic " + field + ", one CG solve per step and coupling pass" +
-           (wall != nullptr ? ", following the wall" :
-                              ", driven by its moving boundaries");
+    return "elastic " + field +
+           (wall != nullptr ?
+              ", one CG solve per coupling pass, following the wall" :
+              ", one CG solve per step, driven by its moving boundaries");
   }
 
 

@@ -92,6 +92,10 @@ namespace valvefsi
   std::string
   resolve_path(const std::string &name, const std::string &base_directory);
 
+  /// Whether the file name @p name ends in @p suffix (e.g. ".msh").
+  bool
+  ends_with(const std::string &name, const std::string &suffix);
+
   /// Split "a/b/c" at '/' (no empty parts).
   std::vector<std::string>
   split_path(const std::string &path);
