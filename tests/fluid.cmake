@@ -109,6 +109,20 @@ valvefsi_test(NAME mpi/dfg-2d-3-np2 LABEL quick NP 2 COMMAND
   --set Geometry/Global\ refinement=1 --set Time/Time\ step=0.02
   --set Time/End\ time=2 --set Output/Format=none
   --output-dir ${OUT}/dfg-2d-3-np2 --b-np 2 --all 1e-6 --floor 1e-6)
+# Adaptive steps do not depend on the number of ranks: the estimate is a
+# global norm, so np = 2 takes as many steps as np = 1 (45 to t = 3) and ends
+# with the same functionals (1e-6). The last step's size and estimate agree
+# to 1e-4 and 1e-3 (measured 1.1e-5, 2.8e-5): the estimate is a difference
+# of nearly equal states, so it carries the Newton tolerance (1e-6) of each.
+valvefsi_test(NAME mpi/dfg-2d-3-adaptive-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/dfg-2d-3.prm
+  --set Geometry/Global\ refinement=1 --set Time/Time\ step=0.02
+  --set "Time/Adaptive time step=true" --set "Time/Error tolerance=3e-3"
+  --set Time/End\ time=3 --set Output/Format=none
+  --output-dir ${OUT}/dfg-2d-3-adaptive-np2 --b-np 2 --floor 1e-6
+  --column "c_D(cylinder):1e-6" --column "c_L(cylinder):1e-6"
+  --column "dp(dp):1e-6" --column dt:1e-4 --column time_error:1e-3)
 # 2D-3: c_D,max = 2.950921575, c_L,max = 0.47795, dp(8) = -0.1116.
 # Coarse quick variant (5.4k DoFs, dt = 0.02): looser tolerances
 # c_D,max 1 %, c_L,max 15 %, dp(8) 5 %.
@@ -121,6 +135,20 @@ valvefsi_test(NAME dfg/2d-3-coarse LABEL quick NP 2 COMMAND
   --check "c_D(cylinder):2.950921575:0.01::max"
   --check "c_L(cylinder):0.47795:0.15::max"
   --check "dp(dp):-0.1116:0.05::at=8")
+# Adaptive time stepping on the coarse variant (Error tolerance 3e-3, first
+# step 0.02): c_D,max within 1 % and dp(8) within 5 % of the references, as
+# the fixed-step test above, in at most 250 steps (fixed: 400; measured 220).
+# c_L,max is not checked: the large steps of the calm phase (up to 0.12)
+# damp the onset of shedding (doc/time.md).
+valvefsi_test(NAME dfg/2d-3-adaptive-coarse LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${PRM}/dfg-2d-3.prm --output-dir ${OUT}/dfg-2d-3-adaptive-coarse
+  --set Geometry/Global\ refinement=1 --set Time/Time\ step=0.02
+  --set "Time/Adaptive time step=true" --set "Time/Error tolerance=3e-3"
+  --set Output/Format=none
+  --check "c_D(cylinder):2.950921575:0.01::max"
+  --check "dp(dp):-0.1116:0.05::at=8"
+  --expect-run "steps<=250")
 # Long: c_D,max 1 %, c_L,max 3 %, dp(8) 3 %.
 valvefsi_test(NAME dfg/2d-3 LABEL long NP 2 COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
@@ -202,6 +230,19 @@ valvefsi_test(NAME stability/divergence-reported LABEL quick COMMAND
   --set "Fluid/Nonlinear solver/Relative tolerance=1e-14"
   --set "Fluid/Nonlinear solver/Absolute tolerance=1e-30"
   --expect-status diverged --expect-file fluid_last_good.pvd)
+# With adaptive steps a failed step is retried at half the size down to the
+# minimum step (dt/4 here: two retries of step 1), then reported as above.
+valvefsi_test(NAME stability/adaptive-divergence-reported LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${PRM}/dfg-2d-3.prm --output-dir ${OUT}/adaptive-divergence-reported
+  --set Geometry/Global\ refinement=0 --set Time/End\ time=1
+  --set "Time/Adaptive time step=true" --set "Time/Minimum time step=0.0025"
+  --set "Fluid/Nonlinear solver/Maximum iterations=1"
+  --set "Fluid/Nonlinear solver/Relative tolerance=1e-14"
+  --set "Fluid/Nonlinear solver/Absolute tolerance=1e-30"
+  --expect-status diverged --expect-file fluid_last_good.pvd
+  --expect-run "adaptive_time_step.rejected_steps==2"
+  --expect-message "t = 0.0025")
 # High Reynolds number: lid-driven cavity at Re = 1000, transient from rest
 # with dt = 0.5 to t = 40 (Q2, 32 x 32): centreline extrema within 2 % of
 # Botella & Peyret (1998): u_min = -0.3885698, v_max = 0.3769447,

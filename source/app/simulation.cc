@@ -6,6 +6,7 @@
 #include <valvefsi/app/simulation.h>
 #include <valvefsi/core/input_error.h>
 #include <valvefsi/core/json_writer.h>
+#include <valvefsi/core/time_step_controller.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -137,6 +138,17 @@ namespace valvefsi
       all.push_back(c.get());
     for (auto &c : components)
       c->connect(all);
+    if (time_params.adaptive &&
+        time_params.mode == TimeParameters::Mode::transient)
+      check_input(std::any_of(components.begin(),
+                              components.end(),
+                              [](const auto &c) {
+                                return c->estimates_time_error();
+                              }),
+                  "Time",
+                  "Adaptive time step",
+                  "no component of this scene estimates its time error (the "
+                  "fluid does); use fixed steps.");
     for (auto &c : components)
       c->setup();
   }
@@ -148,6 +160,11 @@ namespace valvefsi
   Simulation<dim>::record(const TimeStepInfo &step)
   {
     FunctionalValues values;
+    if (time_params.adaptive && !step.steady)
+      {
+        values.emplace_back("dt", step.dt);
+        values.emplace_back("time_error", last_error);
+      }
     if (scene.coupling_iterations > 1 && !step.steady)
       {
         values.emplace_back("coupling_passes", last_passes);
@@ -255,6 +272,16 @@ namespace valvefsi
     run.add("dimension", dim);
     run.add("mpi_ranks", dealii::Utilities::MPI::n_mpi_processes(comm));
     run.add("steps", steps_done);
+    if (time_params.adaptive &&
+        time_params.mode == TimeParameters::Mode::transient)
+      {
+        JsonObject adaptive;
+        adaptive.add("rejected_steps", rejected_steps);
+        adaptive.add("steps_over_tolerance", steps_over_tolerance);
+        adaptive.add("smallest_time_step", steps_done > 0 ? min_dt_taken : 0.0);
+        adaptive.add("largest_time_step", max_dt_taken);
+        run.add("adaptive_time_step", adaptive);
+      }
     run.add("time", current_time);
     return run;
   }
@@ -405,17 +432,116 @@ namespace valvefsi
 
 
   template <int dim>
+  TimeStepInfo
+  Simulation<dim>::next_step(const unsigned int      n,
+                             const double            dt,
+                             const unsigned int      n_steps,
+                             const GeneralizedAlpha &scheme) const
+  {
+    const double t0    = time_params.start_time;
+    const double t_end = time_params.end_time;
+    TimeStepInfo step;
+    step.steady = false;
+    step.step   = n;
+    step.t_old  = current_time;
+    step.scheme = scheme;
+    if (!time_params.adaptive)
+      {
+        // the last step ends exactly at the end time
+        step.t_new = std::min(t0 + n * dt, t_end);
+        step.final = n == n_steps || n == time_params.max_steps;
+      }
+    else
+      {
+        // no sliver of a step before the end time: a remainder below 2 dt
+        // is taken in one step (up to 1.1 dt) or two equal ones
+        const double left = t_end - current_time;
+        step.t_new        = left <= 1.1 * dt ? t_end :
+                            left < 2 * dt    ? current_time + 0.5 * left :
+                                               current_time + dt;
+        step.final        = step.t_new == t_end || n == time_params.max_steps;
+      }
+    step.dt = step.t_new - step.t_old;
+    return step;
+  }
+
+
+
+  template <int dim>
+  bool
+  Simulation<dim>::retry_smaller(const TimeStepInfo &step,
+                                 const bool          solved,
+                                 const std::string  &failure,
+                                 double             &dt)
+  {
+    double error = -1;
+    if (solved)
+      for (const auto &c : components)
+        error = std::max(error, c->time_error_estimate(step));
+    const TimeStepController controller(time_params);
+    const auto decision = controller.decide(step.dt, error, solved);
+    dealii::ConditionalOStream pout(std::cout, is_root && scene.verbosity >= 1);
+    if (!decision.accept && !decision.at_minimum)
+      {
+        for (auto &c : components)
+          c->reject_step();
+        ++rejected_steps;
+        dt = decision.next_dt;
+        std::ostringstream why;
+        if (solved)
+          why << "error estimate " << std::scientific << std::setprecision(2)
+              << error;
+        else
+          why << failure;
+        pout << "step " << std::setw(5) << step.step
+             << "  t = " << std::setprecision(6) << std::defaultfloat
+             << step.t_new << "  rejected (" << why.str()
+             << "); again with dt = " << std::setprecision(4) << dt
+             << std::endl;
+        return true;
+      }
+    if (solved && decision.at_minimum)
+      {
+        ++steps_over_tolerance;
+        pout << "valvefsi: warning: step " << step.step
+             << " at the minimum time step has the error estimate "
+             << std::scientific << std::setprecision(2) << error
+             << " above 2 x Time/Error tolerance; accepted" << std::defaultfloat
+             << std::endl;
+      }
+    last_error = error;
+    if (solved)
+      dt = decision.next_dt;
+    return false;
+  }
+
+
+
+  template <int dim>
   void
   Simulation<dim>::run_transient(RunStatus &status)
   {
     dealii::ConditionalOStream pout(std::cout, is_root && scene.verbosity >= 1);
     const GeneralizedAlpha     scheme(time_params.rho_infinity);
-    const double               dt      = time_params.time_step;
-    const unsigned int         n_steps = static_cast<unsigned int>(
-      std::ceil((time_params.end_time - time_params.start_time) / dt - 1e-8));
-    const unsigned int last_step = time_params.max_steps > 0 ?
-                                     std::min(n_steps, time_params.max_steps) :
-                                     n_steps;
+    const bool                 adaptive = time_params.adaptive;
+    double                     dt       = time_params.time_step;
+    // fixed steps: t_n = t0 + n dt; adaptive: the count is not known (0)
+    const unsigned int n_steps =
+      adaptive ?
+        0 :
+        static_cast<unsigned int>(std::ceil(
+          (time_params.end_time - time_params.start_time) / dt - 1e-8));
+    const unsigned int last_step  = time_params.max_steps > 0 && !adaptive ?
+                                      std::min(n_steps, time_params.max_steps) :
+                                      n_steps;
+    const auto         more_steps = [&](const unsigned int n) {
+      if (!adaptive)
+        return n < last_step;
+      return current_time <
+               time_params.end_time -
+                 1e-12 * (time_params.end_time - time_params.start_time) &&
+             (time_params.max_steps == 0 || n < time_params.max_steps);
+    };
 
     std::vector<Component<dim> *> all;
     for (auto &c : components)
@@ -435,31 +561,28 @@ namespace valvefsi
           ++output_index;
       }
     dealii::Timer loop_timer;
-    for (unsigned int n = 1; n <= last_step; ++n)
+    unsigned int  n = 0;
+    while (more_steps(n))
       {
-        dealii::Timer step_timer;
-        TimeStepInfo  step;
-        step.steady = false;
-        step.step   = n;
-        step.t_old  = current_time;
-        // the last step ends exactly at the end time
-        step.t_new =
-          std::min(time_params.start_time + n * dt, time_params.end_time);
-        step.dt     = step.t_new - step.t_old;
-        step.scheme = scheme;
-        step.final  = n == n_steps || n == time_params.max_steps;
-
-        const auto outcome = iteration.advance(step);
+        dealii::Timer      step_timer;
+        const TimeStepInfo step    = next_step(n + 1, dt, n_steps, scheme);
+        const auto         outcome = iteration.advance(step);
         coupling_passes += outcome.passes;
         last_passes           = outcome.passes;
         last_coupled_residual = outcome.coupled_residual;
         nonlinear_iterations += outcome.nonlinear_iterations;
         linear_iterations += outcome.linear_iterations;
+        if (adaptive &&
+            retry_smaller(step, outcome.ok, outcome.failed.message, dt))
+          continue;
         if (!outcome.ok)
           {
-            status.diverged("step " + std::to_string(n) +
+            status.diverged("step " + std::to_string(step.step) +
                             " (t = " + std::to_string(step.t_new) +
-                            "): " + outcome.failed.message);
+                            "): " + outcome.failed.message +
+                            (adaptive ? "; the step is at Time/Minimum time "
+                                        "step and cannot be reduced" :
+                                        ""));
             pout << "valvefsi: " << status.message
                  << "; writing the last good state (t = " << std::defaultfloat
                  << std::setprecision(6) << current_time << ")" << std::endl;
@@ -470,8 +593,11 @@ namespace valvefsi
           }
         for (auto &c : components)
           c->accept_step(step);
+        n            = step.step;
         current_time = step.t_new;
         steps_done   = n;
+        min_dt_taken = std::min(min_dt_taken, step.dt);
+        max_dt_taken = std::max(max_dt_taken, step.dt);
         record(step);
         print_progress(step,
                        outcome,
@@ -503,9 +629,15 @@ namespace valvefsi
   {
     dealii::ConditionalOStream pout(std::cout, is_root && scene.verbosity >= 1);
     const unsigned int         n = step.step;
-    pout << "step " << std::setw(5) << n << "/" << n_steps
-         << "  t = " << std::setprecision(6) << std::defaultfloat << step.t_new
-         << "  Newton " << outcome.nonlinear_iterations << "  linear "
+    pout << "step " << std::setw(5) << n;
+    if (n_steps > 0)
+      pout << "/" << n_steps;
+    pout << "  t = " << std::setprecision(6) << std::defaultfloat << step.t_new;
+    if (time_params.adaptive)
+      pout << "  dt " << std::setprecision(3) << step.dt << "  error "
+           << std::scientific << std::setprecision(2) << last_error
+           << std::defaultfloat;
+    pout << "  Newton " << outcome.nonlinear_iterations << "  linear "
          << outcome.linear_iterations << "  |R| " << std::scientific
          << std::setprecision(2) << outcome.last_residual << std::defaultfloat;
     if (scene.coupling_iterations > 1)
@@ -520,8 +652,12 @@ namespace valvefsi
         if (!summary.empty())
           pout << "  " << summary;
       }
-    // estimated time to the end from the mean time per step
-    const double       left = elapsed / n * (last_step - n);
+    // estimated time to the end from the mean time per step (adaptive:
+    // per unit of simulated time)
+    const double       left = time_params.adaptive ?
+                                elapsed / (step.t_new - time_params.start_time) *
+                            (time_params.end_time - step.t_new) :
+                                elapsed / n * (last_step - n);
     const unsigned int secs = static_cast<unsigned int>(left);
     pout << "  ETA " << secs / 3600 << "h" << std::setw(2) << std::setfill('0')
          << (secs / 60) % 60 << "m" << std::setw(2) << secs % 60 << "s"

@@ -207,6 +207,15 @@ namespace valvefsi
 
 
   template <int dim>
+  double
+  FluidComponent<dim>::time_error_estimate(const TimeStepInfo &step) const
+  {
+    return solver->time_error_estimate(step);
+  }
+
+
+
+  template <int dim>
   void
   FluidComponent<dim>::reject_step()
   {

@@ -502,6 +502,12 @@ namespace valvefsi
     output_rate   = old_rate;
     current_time  = t0;
     accepted_time = t0;
+    if (context.time.adaptive &&
+        context.time.mode == TimeParameters::Mode::transient)
+      {
+        time_error.reinit(pressure_local, context.time.error_velocity);
+        time_error.add(iterate, t0);
+      }
     // the initial flow rates start the state of Windkessel outflows
     state_ghosted = iterate;
     update_flow_rates(nullptr, false);
@@ -692,7 +698,7 @@ namespace valvefsi
         fields.rate  = &rate_ghosted;
         options.cf   = step->scheme.alpha_f;
         options.cm   = step->scheme.alpha_m / (step->scheme.gamma * step->dt);
-        options.dt   = step->dt;
+        options.dt   = tau_time_step(step->dt);
         options.time = step->t_alpha_f();
         if (wall != nullptr)
           {
@@ -894,8 +900,10 @@ namespace valvefsi
 
   template <int dim>
   void
-  FluidSolver<dim>::accept_step(const TimeStepInfo &)
+  FluidSolver<dim>::accept_step(const TimeStepInfo &step)
   {
+    if (context.time.adaptive && !step.steady)
+      time_error.add(iterate, step.t_new);
     // (the flow rates of the accepted iterate are the last ones computed)
     for (auto &b : flow)
       const_cast<FluidBoundaryCondition<dim> *>(b.first)->end_step();
@@ -951,6 +959,30 @@ namespace valvefsi
 
 
   template <int dim>
+  double
+  FluidSolver<dim>::tau_time_step(const double dt) const
+  {
+    // Adaptive steps: the stabilized operator must not change with the step
+    // size, or every change of dt moves the discrete solution by the change
+    // of tau_M, which the time-error estimate then reads as a time error
+    // (doc/time.md).
+    return dt > 0 && context.time.adaptive ? context.time.time_step : dt;
+  }
+
+
+
+  template <int dim>
+  double
+  FluidSolver<dim>::time_error_estimate(const TimeStepInfo &step) const
+  {
+    if (!context.time.adaptive || step.steady)
+      return -1.0;
+    return time_error.estimate(iterate, step.t_new);
+  }
+
+
+
+  template <int dim>
   void
   FluidSolver<dim>::reject_step()
   {
@@ -989,7 +1021,7 @@ namespace valvefsi
       geometry.kinematics != nullptr ? &mesh_velocity_new : nullptr;
     options.mapping     = geometry.current;
     options.matrix      = false;
-    options.dt          = dt;
+    options.dt          = tau_time_step(dt);
     options.time        = current_time;
     options.skip_faces  = &boundaries;
     options.cell_filter = &cell_filter;

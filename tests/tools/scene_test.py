@@ -29,6 +29,7 @@ import csv
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -269,6 +270,10 @@ def main():
                    help="a component that must have no DoFs in run.json")
     p.add_argument("--expect-message", action="append", default=[],
                    help="a text the run.json message must contain")
+    p.add_argument("--expect-run", action="append", default=[],
+                   help="KEY<=X, KEY>=X or KEY==X on a number of run.json "
+                        "(KEY dotted for nested objects, e.g. "
+                        "adaptive_time_step.rejected_steps>=1)")
     a = p.parse_args()
 
     rc = run_scene(a.exe, a.prm, a.set, a.output_dir, a.np, a.mpiexec)
@@ -289,6 +294,21 @@ def main():
         ok = ok and present
         print("%s message contains '%s' (message: %s)"
               % ("PASS" if present else "FAIL", m, run.get("message", "")))
+    for e in a.expect_run:
+        m = re.match(r"^([\w.]+)(<=|>=|==)(.+)$", e)
+        if not m:
+            raise SystemExit("bad --expect-run '%s'" % e)
+        value = run
+        for k in m.group(1).split("."):
+            value = value.get(k, {}) if isinstance(value, dict) else {}
+        bound = float(m.group(3))
+        good = isinstance(value, (int, float)) and {
+            "<=": value <= bound, ">=": value >= bound,
+            "==": value == bound}[m.group(2)]
+        ok = ok and good
+        print("%s run.json %s = %s, required %s %s"
+              % ("PASS" if good else "FAIL", m.group(1), value, m.group(2),
+                 m.group(3)))
     for name in a.expect_no_dofs:
         n = run.get("dofs", {}).get(name, 0)
         ok = ok and n == 0

@@ -18,7 +18,8 @@ all steps of |Q - Q_exact| and |w_c - w_c,exact|, relative to the maxima of
 
   --refinements 0 1 2  runs the levels in turn and also requires each error
                        to decrease under refinement (convergence study);
-  --time-steps a b c   the time step of each level.
+  --time-steps a b c   the time step of each level;
+  --max-steps N        also requires at most N steps (adaptive stepping).
 """
 import cmath
 import json
@@ -97,6 +98,9 @@ def main():
     p.add_argument("--refinements", type=int, nargs="*", default=None)
     p.add_argument("--time-steps", type=float, nargs="*", default=None,
                    help="time step per refinement level (default: the prm's)")
+    p.add_argument("--max-steps", type=int, default=None,
+                   help="also require at most this many steps (adaptive "
+                        "time stepping)")
     p.add_argument("--print-initial-condition", action="store_true")
     a = p.parse_args()
 
@@ -142,6 +146,9 @@ def main():
         history.append((level, run["dofs"]["total"], run["steps"],
                         run["wall_time"], eq, ew))
         good = eq < a.tolerance and ew < a.tolerance
+        if a.max_steps is not None and run["steps"] > a.max_steps:
+            print("FAIL %d steps, more than %d" % (run["steps"], a.max_steps))
+            good = False
         print("%s refinement %s: DoFs %d, steps %d, wall %.1f s, "
               "relative error Q %.3e, centreline velocity %.3e (tolerance %.2e)"
               % ("PASS" if good else "FAIL", level, run["dofs"]["total"],

@@ -18,6 +18,7 @@
 #include <valvefsi/geometry/mesh_factory.h>
 
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -92,6 +93,27 @@ namespace valvefsi
     run_transient(RunStatus &status);
 
     /// The progress line of an accepted step.
+    /// The step after the last accepted one, of size @p dt (adaptive) or
+    /// ending at t0 + n dt (fixed).
+    TimeStepInfo
+    next_step(const unsigned int      n,
+              const double            dt,
+              const unsigned int      n_steps,
+              const GeneralizedAlpha &scheme) const;
+
+    /**
+     * Adaptive time stepping, after a step's solve (@p solved, else the
+     * reason @p failure): decide from the components' error estimates;
+     * true if the step was rejected (the components reset) and is to be
+     * retried with the new @p dt. Otherwise @p dt becomes the next step's
+     * size.
+     */
+    bool
+    retry_smaller(const TimeStepInfo &step,
+                  const bool          solved,
+                  const std::string  &failure,
+                  double             &dt);
+
     void
     print_progress(const TimeStepInfo                          &step,
                    const typename BlockIteration<dim>::Outcome &outcome,
@@ -146,9 +168,15 @@ namespace valvefsi
     std::vector<std::unique_ptr<Component<dim>>> components;
     std::unique_ptr<FunctionalsWriter>           functionals_writer;
 
-    dealii::Timer      wall_timer;
-    unsigned int       steps_done           = 0;
-    double             current_time         = 0;
+    dealii::Timer wall_timer;
+    unsigned int  steps_done = 0;
+    /// adaptive time stepping
+    unsigned int       rejected_steps       = 0;
+    unsigned int       steps_over_tolerance = 0;
+    double             last_error           = -1; ///< estimate of the last step
+    double             min_dt_taken = std::numeric_limits<double>::max();
+    double             max_dt_taken = 0;
+    double             current_time = 0;
     unsigned long      nonlinear_iterations = 0;
     unsigned long long coupling_passes      = 0;
     unsigned long      linear_iterations    = 0;

@@ -203,8 +203,29 @@ namespace valvefsi
     virtual void
     accept_step(const TimeStepInfo &step) = 0;
 
-    /// The step failed: return to the last accepted state (before the
-    /// last good state is written). The default keeps everything.
+    /**
+     * Adaptive time stepping: a relative estimate of the local time error
+     * of the step just solved, before accept_step() (see
+     * TimeStepController); negative: this component gives none (the
+     * default). Called on every rank.
+     */
+    virtual double
+    time_error_estimate(const TimeStepInfo &step) const
+    {
+      (void)step;
+      return -1.0;
+    }
+
+    /// Whether time_error_estimate() gives estimates (after connect()).
+    virtual bool
+    estimates_time_error() const
+    {
+      return false;
+    }
+
+    /// The step failed or its time error is too large: return to the last
+    /// accepted state (before a retry, or before the last good state is
+    /// written). The default keeps everything.
     virtual void
     reject_step()
     {}

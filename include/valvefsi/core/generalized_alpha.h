@@ -53,6 +53,13 @@ namespace valvefsi
     double       time_step    = 0.1;
     double       rho_infinity = 0.5;
     unsigned int max_steps    = 0;
+    /// adaptive time stepping (TimeStepController)
+    bool   adaptive        = false;
+    double error_tolerance = 1e-4;
+    double min_time_step   = 0.0; ///< never 0 after parsing
+    double max_time_step   = 0.0; ///< never 0 after parsing
+    double max_growth      = 2.0;
+    double error_velocity  = 0.0; ///< floor of the velocity scale
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

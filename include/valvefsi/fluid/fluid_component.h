@@ -64,6 +64,15 @@ namespace valvefsi
     void
     accept_step(const TimeStepInfo &step) override;
 
+    double
+    time_error_estimate(const TimeStepInfo &step) const override;
+
+    bool
+    estimates_time_error() const override
+    {
+      return true;
+    }
+
     void
     reject_step() override;
 

@@ -18,6 +18,7 @@
 #include <valvefsi/fluid/boundary_condition.h>
 #include <valvefsi/fluid/fluid_assembler.h>
 #include <valvefsi/fluid/fluid_parameters.h>
+#include <valvefsi/linear_algebra/extrapolation_error.h>
 #include <valvefsi/linear_algebra/linear_solver.h>
 
 #include <map>
@@ -109,6 +110,19 @@ namespace valvefsi
 
     void
     accept_step(const TimeStepInfo &step);
+
+    /**
+     * Adaptive time stepping: the relative local time-error estimate of
+     * the velocity of the step just solved (ExtrapolationErrorEstimator);
+     * negative when none is available (fixed steps, the first two steps).
+     */
+    double
+    time_error_estimate(const TimeStepInfo &step) const;
+
+    /// The time step in tau_M for a step of size @p dt (0: steady): @p dt,
+    /// or Time/Time step with adaptive steps.
+    double
+    tau_time_step(const double dt) const;
 
     /// Return to the state of t_n (a later block of the step failed).
     void
@@ -332,6 +346,8 @@ namespace valvefsi
     // owned vectors
     dealii::TrilinosWrappers::MPI::Vector iterate;      ///< u_{n+1}, P
     dealii::TrilinosWrappers::MPI::Vector old_solution; ///< u_n, P_n
+    /// the accepted velocities (adaptive time stepping only)
+    ExtrapolationErrorEstimator           time_error;
     dealii::TrilinosWrappers::MPI::Vector old_rate;     ///< udot_n
     dealii::TrilinosWrappers::MPI::Vector old_pressure; ///< p_n (pressure dofs)
     dealii::TrilinosWrappers::MPI::Vector new_rate;     ///< udot_{n+1}
