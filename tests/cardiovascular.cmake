@@ -280,13 +280,13 @@ valvefsi_test(NAME mesh/static-mesh-motion LABEL quick COMMAND
   --output-dir ${OUT}/static-mesh-motion
   --column "Q(inflow):1e-12" --column "Q(outflow):1e-12" --floor 1e-3)
 # Adaptive time stepping over one Womersley period, started at dt = 0.02 with
-# Error tolerance 1e-2: the flow rate and centreline velocity within 5e-3 of
-# the analytic solution (relative to their maxima) in at most 26 steps. Fixed
-# steps of
-# 0.05 (20 steps) give 2.2e-3 and 4.1e-3 on this mesh (doc/time.md), so the
-# adaptive run must be as accurate per step as the fixed one, within 30 %.
+# Error tolerance 1e-2: the flow rate and centreline velocity within 4.5e-3
+# of the analytic solution (relative to their maxima) in at most 26 steps.
+# Fixed steps of 0.05 (20 steps) give 2.2e-3 and 4.1e-3 on this mesh
+# (doc/benchmarks/adaptive.md): the bound is the larger of these plus 10 %,
+# at 30 % more steps. Measured: 24 steps, 2.1e-3 and 3.7e-3.
 valvefsi_test(NAME womersley/adaptive-period LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/womersley.py --exe ${EXE}
   --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley-adaptive
   --set "Time/Time step=0.02" --set "Time/Adaptive time step=true"
-  --set "Time/Error tolerance=1e-2" --tolerance 5e-3 --max-steps 26)
+  --set "Time/Error tolerance=1e-2" --tolerance 4.5e-3 --max-steps 26)

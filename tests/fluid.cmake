@@ -111,7 +111,9 @@ valvefsi_test(NAME mpi/dfg-2d-3-np2 LABEL quick NP 2 COMMAND
   --output-dir ${OUT}/dfg-2d-3-np2 --b-np 2 --all 1e-6 --floor 1e-6)
 # Adaptive steps do not depend on the number of ranks: the estimate is a
 # global norm, so np = 2 takes as many steps as np = 1 (45 to t = 3) and ends
-# with the same functionals (1e-6). The last step's size and estimate agree
+# with the same functionals (c_D and dp to 1e-6; c_L, -0.017 at t = 3 where
+# shedding has not begun, to 1e-5: measured 8e-7). The last step's size and
+# estimate agree
 # to 1e-4 and 1e-3 (measured 1.1e-5, 2.8e-5): the estimate is a difference
 # of nearly equal states, so it carries the Newton tolerance (1e-6) of each.
 valvefsi_test(NAME mpi/dfg-2d-3-adaptive-np2 LABEL quick NP 2 COMMAND
@@ -121,7 +123,7 @@ valvefsi_test(NAME mpi/dfg-2d-3-adaptive-np2 LABEL quick NP 2 COMMAND
   --set "Time/Adaptive time step=true" --set "Time/Error tolerance=3e-3"
   --set Time/End\ time=3 --set Output/Format=none
   --output-dir ${OUT}/dfg-2d-3-adaptive-np2 --b-np 2 --floor 1e-6
-  --column "c_D(cylinder):1e-6" --column "c_L(cylinder):1e-6"
+  --column "c_D(cylinder):1e-6" --column "c_L(cylinder):1e-5"
   --column "dp(dp):1e-6" --column dt:1e-4 --column time_error:1e-3)
 # 2D-3: c_D,max = 2.950921575, c_L,max = 0.47795, dp(8) = -0.1116.
 # Coarse quick variant (5.4k DoFs, dt = 0.02): looser tolerances

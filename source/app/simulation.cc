@@ -454,12 +454,14 @@ namespace valvefsi
     else
       {
         // no sliver of a step before the end time: a remainder below 2 dt
-        // is taken in one step (up to 1.1 dt) or two equal ones
+        // is taken in one step (up to 1.1 dt, within Maximum time step) or
+        // in two equal ones
         const double left = t_end - current_time;
-        step.t_new        = left <= 1.1 * dt ? t_end :
-                            left < 2 * dt    ? current_time + 0.5 * left :
-                                               current_time + dt;
-        step.final        = step.t_new == t_end || n == time_params.max_steps;
+        step.t_new = left <= std::min(1.1 * dt, time_params.max_time_step) ?
+                       t_end :
+                     left < 2 * dt ? current_time + 0.5 * left :
+                                     current_time + dt;
+        step.final = step.t_new == t_end || n == time_params.max_steps;
       }
     step.dt = step.t_new - step.t_old;
     return step;

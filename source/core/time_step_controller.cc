@@ -20,15 +20,19 @@ namespace valvefsi
                              const bool   solved) const
   {
     Decision   d;
-    const bool at_min = dt <= min_dt * (1 + 1e-10);
-    const auto clamp  = [&](const double x) {
+    const auto clamp = [&](const double x) {
       return std::min(max_dt, std::max(min_dt, x));
+    };
+    // A smaller step exists only if the reduced size is smaller: at the
+    // minimum (up to the rounding of t_{n+1} - t_n) it is not.
+    const auto reducible = [&](const double smaller) {
+      return smaller < dt * (1 - 1e-6);
     };
     if (!solved)
       {
         d.accept     = false;
-        d.at_minimum = at_min;
         d.next_dt    = clamp(0.5 * dt);
+        d.at_minimum = !reducible(d.next_dt);
         return d;
       }
     if (error < 0)
@@ -39,14 +43,18 @@ namespace valvefsi
     // second order: the local error scales with dt^3
     const double factor =
       error > 0 ? 0.9 * std::cbrt(tolerance / error) : max_growth;
-    if (error > rejection_factor * tolerance && !at_min)
+    if (error > rejection_factor * tolerance)
       {
-        d.accept  = false;
-        d.next_dt = clamp(dt * std::max(0.2, std::min(factor, 0.9)));
-        return d;
+        const double smaller = clamp(dt * std::max(0.2, std::min(factor, 0.9)));
+        if (reducible(smaller))
+          {
+            d.accept  = false;
+            d.next_dt = smaller;
+            return d;
+          }
+        d.at_minimum = true;
       }
-    d.at_minimum = at_min && error > rejection_factor * tolerance;
-    d.next_dt    = clamp(dt * std::max(0.2, std::min(factor, max_growth)));
+    d.next_dt = clamp(dt * std::max(0.2, std::min(factor, max_growth)));
     return d;
   }
 } // namespace valvefsi

@@ -11,7 +11,8 @@
 //    twice as many steps, with steps in the burst below a third of those in
 //    1 < t < 4;
 //  - the controller: a failed solve halves the step, an estimate above
-//    2 tol rejects it, none keeps its size, and the bounds hold.
+//    2 tol rejects it, none keeps its size, and the bounds hold; a step at
+//    the minimum (also one a little above it from rounding) is final.
 
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/mpi.h>
@@ -224,6 +225,11 @@ main(int argc, char **argv)
         "at the minimum: accepted and flagged");
   d = c.decide(1e-3, -1, false);
   check(!d.accept && d.at_minimum, "failure at the minimum is final");
+  // t_{n+1} - t_n rounds: a step at the minimum may come out a little above
+  d = c.decide(1e-3 * (1 + 1e-9), 1.0, true);
+  check(d.accept && d.at_minimum, "minimum up to rounding: accepted");
+  d = c.decide(1e-3 * (1 + 1e-9), -1, false);
+  check(!d.accept && d.at_minimum, "minimum up to rounding: failure final");
 
   std::cout << (ok ? "PASSED" : "FAILED") << std::endl;
   return ok ? 0 : 1;

@@ -26,8 +26,8 @@ namespace valvefsi
     {
       bool   accept  = true;
       double next_dt = 0; ///< of the next step, or of the retry
-      /// the step is at the minimum size and still fails or exceeds the
-      /// rejection threshold: nothing smaller may be tried
+      /// the step fails or exceeds the rejection threshold and cannot be
+      /// made smaller (it is at Minimum time step, up to rounding)
       bool at_minimum = false;
     };
 
