@@ -18,6 +18,7 @@ Writes doc/benchmarks/adaptive.md.
 import concurrent.futures
 import math
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -28,6 +29,11 @@ from womersley import Womersley, horner  # noqa: E402
 
 REF3 = {"cDmax": 2.950921575, "cLmax": 0.47795, "dp8": -0.1116}
 ADAPT = "Time/Adaptive time step=true"
+
+
+def slug(*parts):
+    """A directory name from labels: without spaces, commas, brackets."""
+    return "-".join(re.sub(r"[ ,()=]", "", p) for p in parts)
 
 
 def extrema(rows):
@@ -60,9 +66,7 @@ def dfg_cases(quick):
 
 def run_case(prm, case):
     group, ref, kind, label, sets = case
-    out = os.path.join(bc.WORK, "adaptive-%s-%s-%s" % (
-        group, kind.replace(" ", "").replace(",", "").replace("=", ""),
-        label.replace(" ", "").replace(",", "").replace("(", "").replace(")", "")))
+    out = os.path.join(bc.WORK, "adaptive-" + slug(group, kind, label))
     info, rows = bc.run(prm, ["Geometry/Global refinement=%d" % ref] + sets, out)
     return case, info, rows
 
@@ -80,20 +84,14 @@ def womersley_rows():
               for tol in ("1e-2", "3e-3", "1e-3")]
     out_rows = []
     for kind, label, sets in cases:
-        out = os.path.join(bc.WORK, "adaptive-womersley-%s-%s" % (kind, label.replace(" ", "").replace(",", "")))
+        out = os.path.join(bc.WORK, "adaptive-" + slug("womersley", kind, label))
         info, rows = bc.run(prm, base + sets, out)
-        eq = ew = sq = sw = 0.0
-        for r in rows:
-            t = float(r["time"])
-            eq = max(eq, abs(float(r["Q(outflow)"]) - w.flow_rate(t)))
-            ew = max(ew, abs(float(r["w(centre)"]) - w.velocity(0.0, t)))
-            sq = max(sq, abs(w.flow_rate(t)))
-            sw = max(sw, abs(w.velocity(0.0, t)))
+        eq, ew = w.errors(rows)
         a = info.get("adaptive_time_step", {})
         out_rows.append([kind, label, info["steps"], a.get("rejected_steps", "-"),
                          "%.3g / %.3g" % (a["smallest_time_step"], a["largest_time_step"]) if a else "-",
-                         "%.2f" % info["wall_time"], "%.2e" % (eq / sq), "%.2e" % (ew / sw)])
-        print("Womersley %-8s %-22s %3d steps  Q %.2e  w_c %.2e" % (kind, label, info["steps"], eq / sq, ew / sw), flush=True)
+                         "%.2f" % info["wall_time"], "%.2e" % eq, "%.2e" % ew])
+        print("Womersley %-8s %-22s %3d steps  Q %.2e  w_c %.2e" % (kind, label, info["steps"], eq, ew), flush=True)
     return out_rows
 
 
@@ -111,7 +109,7 @@ def artery():
 
     def one(case):
         kind, label, sets = case
-        out = os.path.join(bc.WORK, "adaptive-artery-" + label.replace(" ", "").replace(",", ""))
+        out = os.path.join(bc.WORK, "adaptive-" + slug("artery", label))
         return case, bc.run(prm, base + sets, out)
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:

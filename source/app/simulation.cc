@@ -138,8 +138,7 @@ namespace valvefsi
       all.push_back(c.get());
     for (auto &c : components)
       c->connect(all);
-    if (time_params.adaptive &&
-        time_params.mode == TimeParameters::Mode::transient)
+    if (time_params.adaptive)
       check_input(std::any_of(components.begin(),
                               components.end(),
                               [](const auto &c) {
@@ -272,8 +271,7 @@ namespace valvefsi
     run.add("dimension", dim);
     run.add("mpi_ranks", dealii::Utilities::MPI::n_mpi_processes(comm));
     run.add("steps", steps_done);
-    if (time_params.adaptive &&
-        time_params.mode == TimeParameters::Mode::transient)
+    if (time_params.adaptive)
       {
         JsonObject adaptive;
         adaptive.add("rejected_steps", rejected_steps);

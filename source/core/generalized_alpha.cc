@@ -44,9 +44,9 @@ namespace valvefsi
       "|u'''| (the local error of the second-order scheme, up to its "
       "constant), in the RMS norm over the velocity unknowns relative to "
       "the largest of the step's RMS velocity, the largest RMS velocity "
-      "reached so far and Error velocity scale. The next step is dt times 0.9 (Error "
-      "tolerance / e)^(1/3), between 0.2 and Maximum growth, within "
-      "Minimum/Maximum time step. A step with e > 2 Error tolerance, or "
+      "reached so far and Error velocity scale. The next step is dt times "
+      "0.9 (Error tolerance / e)^(1/3), between 0.2 and Maximum growth, "
+      "within Minimum/Maximum time step. A step with e > 2 Error tolerance, or "
       "whose solve failed, is rejected and retried smaller (half the size "
       "after a failure). Time step is the size of the first steps; the "
       "first two keep it (the estimate needs three earlier states). The "
@@ -102,7 +102,8 @@ namespace valvefsi
     time_step    = prm.get_double("Time step");
     rho_infinity = prm.get_double("Spectral radius");
     max_steps    = prm.get_integer("Maximum steps");
-    adaptive     = prm.get_bool("Adaptive time step");
+    // (a steady solve has no steps: the entry is then ignored)
+    adaptive = prm.get_bool("Adaptive time step") && mode == Mode::transient;
     error_tolerance = prm.get_double("Error tolerance");
     error_velocity  = prm.get_double("Error velocity scale");
     min_time_step   = prm.get_double("Minimum time step");

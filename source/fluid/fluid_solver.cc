@@ -502,8 +502,7 @@ namespace valvefsi
     output_rate   = old_rate;
     current_time  = t0;
     accepted_time = t0;
-    if (context.time.adaptive &&
-        context.time.mode == TimeParameters::Mode::transient)
+    if (context.time.adaptive)
       {
         time_error.reinit(pressure_local, context.time.error_velocity);
         time_error.add(iterate, t0);

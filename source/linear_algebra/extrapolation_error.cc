@@ -11,16 +11,8 @@ namespace valvefsi
   ExtrapolationErrorEstimator::reinit(const std::vector<unsigned int> &ex,
                                       const double scale_floor)
   {
-    excluded = ex;
-    floor    = scale_floor;
-    clear();
-  }
-
-
-
-  void
-  ExtrapolationErrorEstimator::clear()
-  {
+    excluded  = ex;
+    floor     = scale_floor;
     n_held    = 0;
     max_scale = 0;
   }

@@ -55,6 +55,18 @@ class Womersley:
             1 - bessel(0, self.lam * r / self.R) / self.j0)
         return steady + (osc * cmath.exp(1j * self.omega * t)).real
 
+    def errors(self, rows):
+        """The largest |Q - Q_exact| and |w_c - w_c,exact| over the rows of
+        functionals.csv, relative to the largest |Q_exact|, |w_c,exact|."""
+        eq = ew = sq = sw = 0.0
+        for r in rows:
+            t = float(r["time"])
+            q, qe = float(r["Q(outflow)"]), self.flow_rate(t)
+            wc, we = float(r["w(centre)"]), self.velocity(0.0, t)
+            eq, ew = max(eq, abs(q - qe)), max(ew, abs(wc - we))
+            sq, sw = max(sq, abs(qe)), max(sw, abs(we))
+        return eq / sq, ew / sw
+
     def flow_rate(self, t):
         steady = self.P0 * math.pi * self.R ** 4 / (8 * self.mu)
         osc = self.P1 * math.pi * self.R ** 2 / (1j * self.rho * self.omega) * (
@@ -135,14 +147,7 @@ def main():
             print("FAIL run status %s (exit code %d)" % (run["status"], rc))
             sys.exit(1)
         rows = read_csv(os.path.join(out, "functionals.csv"))
-        eq = ew = sq = sw = 0.0
-        for r in rows:
-            t = float(r["time"])
-            q, qe = float(r["Q(outflow)"]), w.flow_rate(t)
-            wc, we = float(r["w(centre)"]), w.velocity(0.0, t)
-            eq, ew = max(eq, abs(q - qe)), max(ew, abs(wc - we))
-            sq, sw = max(sq, abs(qe)), max(sw, abs(we))
-        eq, ew = eq / sq, ew / sw
+        eq, ew = w.errors(rows)
         history.append((level, run["dofs"]["total"], run["steps"],
                         run["wall_time"], eq, ew))
         good = eq < a.tolerance and ew < a.tolerance

@@ -92,7 +92,6 @@ namespace valvefsi
     void
     run_transient(RunStatus &status);
 
-    /// The progress line of an accepted step.
     /// The step after the last accepted one, of size @p dt (adaptive) or
     /// ending at t0 + n dt (fixed).
     TimeStepInfo
@@ -114,6 +113,7 @@ namespace valvefsi
                   const std::string  &failure,
                   double             &dt);
 
+    /// The progress line of an accepted step.
     void
     print_progress(const TimeStepInfo                          &step,
                    const typename BlockIteration<dim>::Outcome &outcome,
@@ -168,18 +168,18 @@ namespace valvefsi
     std::vector<std::unique_ptr<Component<dim>>> components;
     std::unique_ptr<FunctionalsWriter>           functionals_writer;
 
-    dealii::Timer wall_timer;
-    unsigned int  steps_done = 0;
-    /// adaptive time stepping
-    unsigned int       rejected_steps       = 0;
-    unsigned int       steps_over_tolerance = 0;
-    double             last_error           = -1; ///< estimate of the last step
-    double             min_dt_taken = std::numeric_limits<double>::max();
-    double             max_dt_taken = 0;
-    double             current_time = 0;
+    dealii::Timer      wall_timer;
+    unsigned int       steps_done           = 0;
+    double             current_time         = 0;
     unsigned long      nonlinear_iterations = 0;
     unsigned long long coupling_passes      = 0;
     unsigned long      linear_iterations    = 0;
+    /// adaptive time stepping: counts, the last estimate, the step range
+    unsigned int rejected_steps       = 0;
+    unsigned int steps_over_tolerance = 0;
+    double       last_error           = -1;
+    double       min_dt_taken         = std::numeric_limits<double>::max();
+    double       max_dt_taken         = 0;
   };
 
   /// Print every parameter (with the values of @p input) to stdout.

@@ -53,7 +53,7 @@ namespace valvefsi
     double       time_step    = 0.1;
     double       rho_infinity = 0.5;
     unsigned int max_steps    = 0;
-    /// adaptive time stepping (TimeStepController)
+    /// adaptive time stepping (TimeStepController); false in steady mode
     bool   adaptive        = false;
     double error_tolerance = 1e-4;
     double min_time_step   = 0.0; ///< never 0 after parsing

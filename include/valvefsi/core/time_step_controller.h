@@ -38,7 +38,8 @@ namespace valvefsi
     Decision
     decide(const double dt, const double error, const bool solved) const;
 
-    /// Rejections so far are counted by the caller; the threshold factor:
+    /// A step is rejected when its estimate exceeds this factor times the
+    /// tolerance.
     static constexpr double rejection_factor = 2.0;
 
   private:

@@ -346,8 +346,6 @@ namespace valvefsi
     // owned vectors
     dealii::TrilinosWrappers::MPI::Vector iterate;      ///< u_{n+1}, P
     dealii::TrilinosWrappers::MPI::Vector old_solution; ///< u_n, P_n
-    /// the accepted velocities (adaptive time stepping only)
-    ExtrapolationErrorEstimator           time_error;
     dealii::TrilinosWrappers::MPI::Vector old_rate;     ///< udot_n
     dealii::TrilinosWrappers::MPI::Vector old_pressure; ///< p_n (pressure dofs)
     dealii::TrilinosWrappers::MPI::Vector new_rate;     ///< udot_{n+1}
@@ -366,6 +364,9 @@ namespace valvefsi
     double current_time     = 0;
     double accepted_time    = 0; ///< of old_solution
     double constraints_time = -1e300;
+
+    /// the accepted velocities (adaptive time stepping only)
+    ExtrapolationErrorEstimator time_error;
 
     // moving mesh: mesh velocities in the fluid layout
     std::vector<std::pair<dealii::types::global_dof_index,

@@ -29,15 +29,12 @@ namespace valvefsi
   {
   public:
     /**
-     * Unknowns at the local positions @p excluded (e.g. pressures) do not
-     * enter; @p scale_floor is the smallest scale the error is relative to.
+     * Start without history. Unknowns at the local positions @p excluded
+     * (e.g. pressures) do not enter; @p scale_floor is the smallest scale
+     * the error is relative to.
      */
     void
     reinit(const std::vector<unsigned int> &excluded, const double scale_floor);
-
-    /// Forget the history (a new start).
-    void
-    clear();
 
     /// Append the accepted state @p y at time @p t.
     void
