@@ -279,6 +279,18 @@ valvefsi_test(NAME mesh/static-mesh-motion LABEL quick COMMAND
   --b-set "Scene/Components=fluid"
   --output-dir ${OUT}/static-mesh-motion
   --column "Q(inflow):1e-12" --column "Q(outflow):1e-12" --floor 1e-3)
+# Jacobian update = lagged over one Womersley period (40 steps): the solve
+# keeps one Jacobian from step to step (at most 4 assemblies; measured 1,
+# against 40 with 'adaptive') and is as accurate as Newton's method with a
+# new Jacobian in every step: flow rate and centreline velocity within
+# 2.1e-3 of the analytic solution ('adaptive' gives 8.98e-4 and 2.06e-3 on
+# this mesh; the bound is the larger plus 2 %).
+valvefsi_test(NAME womersley/lagged-jacobian LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/womersley.py --exe ${EXE}
+  --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley-lagged
+  --set "Fluid/Nonlinear solver/Jacobian update=lagged"
+  --tolerance 2.1e-3 --max-jacobians 4)
+
 # Adaptive time stepping over one Womersley period, started at dt = 0.02 with
 # Error tolerance 1e-2: the flow rate and centreline velocity within 4.5e-3
 # of the analytic solution (relative to their maxima) in at most 26 steps.

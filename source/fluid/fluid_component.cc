@@ -309,7 +309,8 @@ namespace valvefsi
   std::map<std::string, unsigned long long>
   FluidComponent<dim>::counters() const
   {
-    return {{"fluid preconditioner setups", solver->linear_solver().n_setups}};
+    return {{"fluid preconditioner setups", solver->linear_solver().n_setups},
+            {"fluid Jacobian assemblies", solver->n_jacobian_assemblies()}};
   }
 
 

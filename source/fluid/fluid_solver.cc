@@ -236,6 +236,7 @@ namespace valvefsi
   {
     const MPI_Comm comm = context.mpi_communicator;
     solver.invalidate(); // before the matrix it was built from changes
+    jacobian_key.valid = false;
     reinit_distributed_matrix(
       jacobian, dofs, zero_constraints, false, owned, relevant, comm);
     reinit_owned_vectors({&iterate,
@@ -720,6 +721,11 @@ namespace valvefsi
                               zero_constraints,
                               with_matrix ? &jacobian : nullptr,
                               residual);
+    if (with_matrix)
+      {
+        jacobian_key = {step != nullptr, options.cf, options.cm, options.dt};
+        ++n_jacobians;
+      }
     assembly_time += timer.wall_time();
     return residual.l2_norm();
   }
@@ -752,6 +758,25 @@ namespace valvefsi
     residual(const bool with_jacobian) override
     {
       return fluid.assemble_residual(step, with_jacobian);
+    }
+
+    /// The last Jacobian belongs to a time step with the same chain-rule
+    /// factors and tau_M step size, on the same unknowns (the iterate and
+    /// the geometry may have moved on: a chord step, which 'lagged'
+    /// corrects by a new assembly when the residual falls too slowly).
+    bool
+    jacobian_reusable() const override
+    {
+      const auto &k = fluid.jacobian_key;
+      if (step == nullptr || !k.valid)
+        return false;
+      // (a fixed step size is t_{n+1} - t_n up to rounding)
+      const auto same = [](const double a, const double b) {
+        return std::abs(a - b) <= 1e-10 * std::abs(b);
+      };
+      const double cm = step->scheme.alpha_m / (step->scheme.gamma * step->dt);
+      return same(k.cf, step->scheme.alpha_f) && same(k.cm, cm) &&
+             same(k.dt, fluid.tau_time_step(step->dt));
     }
 
     LinearSolve

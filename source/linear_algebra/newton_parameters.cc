@@ -76,12 +76,16 @@ namespace valvefsi
     prm.declare_entry(
       "Jacobian update",
       "adaptive",
-      Selection("every iteration|every step|adaptive"),
+      Selection("every iteration|every step|adaptive|lagged"),
       "'every iteration': Newton's method; 'every step': assemble the "
       "Jacobian only in the first iteration of each step (modified Newton, "
       "later iterations assemble only the residual); 'adaptive': as 'every "
       "step', and again whenever an iteration reduced the residual by less "
-      "than the Jacobian reuse factor.");
+      "than the Jacobian reuse factor; 'lagged': as 'adaptive', but a time "
+      "step starts with the Jacobian of the last assembly if it belongs to "
+      "the same equations (fluid: the same step size and unknowns), so a "
+      "step may assemble none (a component that cannot tell behaves as "
+      "'adaptive').");
     prm.declare_entry("Jacobian reuse factor",
                       "0.1",
                       Double(0, 1),
@@ -117,7 +121,8 @@ namespace valvefsi
                                 {{"every iteration",
                                   JacobianUpdate::every_iteration},
                                  {"every step", JacobianUpdate::every_step},
-                                 {"adaptive", JacobianUpdate::adaptive}});
+                                 {"adaptive", JacobianUpdate::adaptive},
+                                 {"lagged", JacobianUpdate::lagged}});
     predictor =
       translate<Predictor>("Predictor",
                            prm.get("Predictor"),

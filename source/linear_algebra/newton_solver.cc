@@ -25,14 +25,18 @@ namespace valvefsi
     ForcingTerm       eta_k(forcing); // fresh for this iteration sequence
     SolveReport       report;
 
-    double       r                = problem.residual(true);
-    bool         jacobian_current = true;
+    const bool reuse =
+      params.jacobian_update == NewtonParameters::JacobianUpdate::lagged &&
+      problem.jacobian_reusable();
+    double       r                = problem.residual(!reuse);
+    bool         jacobian_current = !reuse;
     double       r_previous       = 0;
     const double r0               = r;
     report.initial_residual       = r0;
     if (log != nullptr)
       *log << "    " << name << " Newton: |R_0| = " << std::scientific
-           << std::setprecision(3) << r0 << std::endl;
+           << std::setprecision(3) << r0
+           << (reuse ? " (Jacobian of the last assembly)" : "") << std::endl;
 
     for (unsigned int it = 0;; ++it)
       {
@@ -61,7 +65,9 @@ namespace valvefsi
             report.message = m.str();
             break;
           }
-        if (it > 0 && !jacobian_current && jacobian_due(r, r_previous))
+        const bool new_jacobian =
+          it > 0 && !jacobian_current && jacobian_due(r, r_previous);
+        if (new_jacobian)
           problem.residual(true);
 
         const double eta = eta_k.value(it, r, r_previous, tol);
@@ -86,7 +92,8 @@ namespace valvefsi
                  << lin.iterations;
             if (eta > 0)
               *log << " (tol " << std::setprecision(1) << eta << ")";
-            *log << lin.note << (lin.converged ? "" : " (not converged)")
+            *log << (new_jacobian ? " (new Jacobian)" : "") << lin.note
+                 << (lin.converged ? "" : " (not converged)")
                  << (alpha < 1 ? "  step " + std::to_string(alpha) : "")
                  << std::endl;
           }
@@ -122,6 +129,7 @@ namespace valvefsi
         case NewtonParameters::JacobianUpdate::every_step:
           return false;
         case NewtonParameters::JacobianUpdate::adaptive:
+        case NewtonParameters::JacobianUpdate::lagged:
           return residual > params.reuse_factor * previous_residual;
       }
     Assert(false, dealii::ExcInternalError());

@@ -6,6 +6,12 @@
 //  - 'every step' assembles one Jacobian and still converges (linearly,
 //    in more iterations); 'adaptive' assembles at most as many as 'every
 //    iteration';
+//  - 'lagged' over a sequence of solves x^2 + y^2 = c, x = y (c growing by
+//    1 % per solve, like time steps): a solve starts with the previous
+//    solve's Jacobian when the problem says it can be reused, reaches each
+//    root sqrt(c/2) to 1e-12, and assembles fewer Jacobians than
+//    'adaptive'; when the problem says no, it assembles one at the start
+//    as 'adaptive' does;
 //  - atan(x) = 0 from x = 2, where Newton's method overshoots and diverges:
 //    the backtracking line search (step < 1) brings it to the root; without
 //    line search it is reported as not converged;
@@ -69,12 +75,19 @@ public:
   residual(const bool with_jacobian) override
   {
     r = f(x);
+    calls.push_back(with_jacobian);
     if (with_jacobian)
       {
         J = jacobian(x);
         ++jacobian_evaluations;
       }
     return norm(r);
+  }
+
+  bool
+  jacobian_reusable() const override
+  {
+    return reusable;
   }
 
   double
@@ -127,7 +140,9 @@ public:
   Vec                             x, saved{}, dx{}, r{};
   Mat                             J{};
   unsigned int                    jacobian_evaluations = 0;
-  unsigned int                    shortened_steps      = 0;
+  bool                            reusable             = false;
+  std::vector<bool>               calls; ///< with_jacobian of each residual()
+  unsigned int                    shortened_steps = 0;
   std::vector<double>             tolerances;
   double                          reference = 0; ///< 0: the initial residual
   /// > 0: constraints_satisfied() holds from its n-th call on
@@ -266,6 +281,63 @@ test_jacobian_reuse()
         "adaptive: reuses a Jacobian after a quadratic reduction");
 }
 
+// 20 solves of x^2 + y^2 = c, x = y with c = 2 (1.01)^k, each from the
+// previous root; returns the Jacobians assembled, checks every root and
+// whether each solve after the first started without a new Jacobian.
+static unsigned int
+lagged_sequence(const NewtonParameters::JacobianUpdate update,
+                const bool                             reusable,
+                const std::string                     &what)
+{
+  double c       = 2;
+  auto   problem = AnalyticProblem(
+    [&c](const Vec &v) {
+      return Vec{{v[0] * v[0] + v[1] * v[1] - c, v[0] - v[1]}};
+    },
+    [](const Vec &v) {
+      return Mat{{Vec{{2 * v[0], 2 * v[1]}}, Vec{{1, -1}}}};
+    },
+    Vec{{1.2, 0.9}});
+  NewtonParameters p = tight();
+  p.jacobian_update  = update;
+  bool all_kept = true, all_roots = true, all_converged = true;
+  for (unsigned int k = 0; k < 20; ++k)
+    {
+      problem.reusable         = reusable && k > 0;
+      const std::size_t call   = problem.calls.size();
+      const auto        report = NewtonSolver(p).solve(problem);
+      all_converged            = all_converged && report.converged;
+      const double root        = std::sqrt(c / 2);
+      all_roots = all_roots && std::abs(problem.x[0] - root) < 1e-12 &&
+                  std::abs(problem.x[1] - root) < 1e-12;
+      // the first residual of the solve came without a new Jacobian
+      if (k > 0)
+        all_kept = all_kept && !problem.calls[call];
+      c *= 1.01;
+    }
+  check(all_converged, what + ": every solve converged");
+  check(all_roots, what + ": every root to 1e-12");
+  if (update == NewtonParameters::JacobianUpdate::lagged && reusable)
+    check(all_kept, what + ": every solve after the first kept a Jacobian");
+  return problem.jacobian_evaluations;
+}
+
+static void
+test_lagged_jacobian()
+{
+  using U                 = NewtonParameters::JacobianUpdate;
+  const unsigned int adap = lagged_sequence(U::adaptive, true, "adaptive");
+  const unsigned int lag  = lagged_sequence(U::lagged, true, "lagged");
+  const unsigned int no   = lagged_sequence(U::lagged, false, "lagged, no");
+  check(lag < adap,
+        "lagged: " + std::to_string(lag) + " Jacobians, fewer than the " +
+          std::to_string(adap) + " of adaptive");
+  check(no == adap,
+        "lagged, not reusable: " + std::to_string(no) +
+          " Jacobians, as many as adaptive (" + std::to_string(adap) + ")");
+  check(adap >= 20, "adaptive: a Jacobian at the start of every solve");
+}
+
 static void
 test_line_search()
 {
@@ -395,6 +467,7 @@ main()
 {
   test_quadratic_convergence();
   test_jacobian_reuse();
+  test_lagged_jacobian();
   test_line_search();
   test_failures();
   test_reference_and_condition();

@@ -113,6 +113,9 @@ def main():
     p.add_argument("--max-steps", type=int, default=None,
                    help="also require at most this many steps (adaptive "
                         "time stepping)")
+    p.add_argument("--max-jacobians", type=int, default=None,
+                   help="also require at most this many fluid Jacobian "
+                        "assemblies (run.json counters)")
     p.add_argument("--print-initial-condition", action="store_true")
     a = p.parse_args()
 
@@ -154,6 +157,12 @@ def main():
         if a.max_steps is not None and run["steps"] > a.max_steps:
             print("FAIL %d steps, more than %d" % (run["steps"], a.max_steps))
             good = False
+        if a.max_jacobians is not None:
+            n_jac = run.get("counters", {}).get("fluid Jacobian assemblies", -1)
+            print("%s %d fluid Jacobian assemblies, at most %d"
+                  % ("PASS" if 0 <= n_jac <= a.max_jacobians else "FAIL",
+                     n_jac, a.max_jacobians))
+            good = good and 0 <= n_jac <= a.max_jacobians
         print("%s refinement %s: DoFs %d, steps %d, wall %.1f s, "
               "relative error Q %.3e, centreline velocity %.3e (tolerance %.2e)"
               % ("PASS" if good else "FAIL", level, run["dofs"]["total"],

@@ -244,6 +244,13 @@ namespace valvefsi
     const LinearSolver &
     linear_solver() const;
 
+    /// Jacobian assemblies so far.
+    unsigned int
+    n_jacobian_assemblies() const
+    {
+      return n_jacobians;
+    }
+
   private:
     /// The steps of setup(): DoFs (Cuthill-McKee order) and hanging nodes;
     /// the conforming wall's unknowns and boundaries; the pressure pin;
@@ -342,6 +349,21 @@ namespace valvefsi
     // last.
     dealii::TrilinosWrappers::SparseMatrix jacobian;
     LinearSolver                           solver;
+
+    /**
+     * What the last assembled Jacobian is the derivative of, for 'lagged'
+     * reuse: the chain-rule factors and the step size of tau_M it was
+     * assembled with; invalid after setup_system() and in steady solves.
+     */
+    struct JacobianKey
+    {
+      bool   valid = false;
+      double cf    = 0;
+      double cm    = 0;
+      double dt    = 0;
+    };
+    JacobianKey  jacobian_key;
+    unsigned int n_jacobians = 0; ///< Jacobian assemblies (for run.json)
 
     // owned vectors
     dealii::TrilinosWrappers::MPI::Vector iterate;      ///< u_{n+1}, P

@@ -18,13 +18,16 @@ namespace valvefsi
      * When to assemble the Jacobian: in every iteration (Newton's method),
      * in the first iteration of a step only (modified Newton), or in the
      * first iteration and whenever the last iteration reduced the residual
-     * by less than the Jacobian reuse factor.
+     * by less than the Jacobian reuse factor; 'lagged' as 'adaptive', but a
+     * step starts with the last Jacobian when the problem can reuse it
+     * (NewtonProblem::jacobian_reusable()).
      */
     enum class JacobianUpdate
     {
       every_iteration,
       every_step,
-      adaptive
+      adaptive,
+      lagged
     };
 
     /// Initial iterate of a time step.

@@ -19,8 +19,8 @@ namespace valvefsi
    *  - solve_for_update(): J dx = -R with the last assembled J and R,
    *  - save_iterate(), then for the line search set_iterate(alpha) and
    *    residual(false) for alpha = 1, 1/2, 1/4, ... until one is accepted.
-   * The first residual, at the initial iterate, is always evaluated with the
-   * Jacobian.
+   * The first residual, at the initial iterate, is evaluated with the
+   * Jacobian, unless Jacobian update is 'lagged' and jacobian_reusable().
    */
   class NewtonProblem
   {
@@ -62,6 +62,19 @@ namespace valvefsi
      */
     virtual bool
     jacobian_with_every_residual() const
+    {
+      return false;
+    }
+
+    /**
+     * Whether the Jacobian of the last evaluation may serve the first
+     * iteration of this solve ('lagged'): the problem knows whether it is
+     * still the derivative of the same equations at a nearby iterate (e.g.
+     * the same step size and unknowns as in the previous step). The
+     * default: never.
+     */
+    virtual bool
+    jacobian_reusable() const
     {
       return false;
     }

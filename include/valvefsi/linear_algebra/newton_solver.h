@@ -34,7 +34,8 @@ namespace valvefsi
    * Jacobian update follows NewtonParameters::JacobianUpdate: a new
    * Jacobian in every iteration, only the first one of a solve, or
    * (adaptive) whenever the last iteration reduced the residual by less
-   * than the Jacobian reuse factor.
+   * than the Jacobian reuse factor; 'lagged' also starts a solve with the
+   * problem's last Jacobian when NewtonProblem::jacobian_reusable().
    *
    * The SolveReport counts the updates (nonlinear iterations) and the
    * linear iterations; a step is accepted if converged, or if it reached
