@@ -291,6 +291,25 @@ valvefsi_test(NAME womersley/lagged-jacobian LABEL quick COMMAND
   --set "Fluid/Nonlinear solver/Jacobian update=lagged"
   --tolerance 2.1e-3 --max-jacobians 4)
 
+# Jacobian operator = matrix-free over one Womersley period (40 steps):
+# GMRES multiplies with the exact Jacobian without a matrix, and the matrix
+# is assembled only for the preconditioner (at most 2 assemblies; measured
+# 1); as accurate as the assembled Jacobian (bound as above); on 2 ranks the
+# same functionals as on 1 to 1e-6 (GMRES tolerance).
+valvefsi_test(NAME womersley/matrix-free LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/womersley.py --exe ${EXE}
+  --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley-matrix-free
+  --set "Fluid/Jacobian operator=matrix-free"
+  --tolerance 2.1e-3 --max-jacobians 2)
+valvefsi_test(NAME mpi/womersley-matrix-free-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/womersley.prm
+  --set "Fluid/Jacobian operator=matrix-free"
+  --output-dir ${OUT}/womersley-matrix-free-np2 --b-np 2 --all 1e-6
+  --floor 1e-3)
+valvefsi_test(NAME mpi/matrix-free-jacobian-np2 LABEL quick NP 2 COMMAND
+  ${VALVEFSI_MPIEXEC} -np 2 $<TARGET_FILE:test_fluid_matrix_free_jacobian>)
+
 # Adaptive time stepping over one Womersley period, started at dt = 0.02 with
 # Error tolerance 1e-2: the flow rate and centreline velocity within 4.5e-3
 # of the analytic solution (relative to their maxima) in at most 26 steps.

@@ -16,21 +16,32 @@ import bench_common as bc  # noqa: E402
 from womersley import Womersley, horner  # noqa: E402
 
 PRM = os.path.join(bc.ROOT, "prm", "womersley.prm")
-L, N = "Fluid/Linear solver/", "Fluid/Nonlinear solver/"
+F, L, N = "Fluid/", "Fluid/Linear solver/", "Fluid/Nonlinear solver/"
 R, RHO, MU, T, P0, P1 = 0.5, 1.0, 0.1, 1.0, 2.0, 8.0
 DT = 0.0125
 # (name, ranks, settings); the first row is the baseline
 CONFIGS = [
-    ("Jacobian update adaptive (the previous setting), block", 1,
-     [N + "Jacobian update=adaptive", L + "Preconditioner=block"]),
-    ("Jacobian update lagged (the scene's), block", 1, [L + "Preconditioner=block"]),
-    ("lagged, block, Newton relative tolerance 1e-6", 1,
-     [L + "Preconditioner=block", N + "Relative tolerance=1e-6"]),
-    ("lagged, auto (monolithic AMG)", 1, []),
-    ("Jacobian update adaptive (the previous setting), block", 2,
-     [N + "Jacobian update=adaptive", L + "Preconditioner=block"]),
-    ("Jacobian update lagged (the scene's), block", 2, [L + "Preconditioner=block"]),
+    ("assembled Jacobian, Jacobian update adaptive (the default), block", 1,
+     [F + "Jacobian operator=matrix", N + "Jacobian update=adaptive",
+      L + "Preconditioner=block"]),
+    ("assembled Jacobian, Jacobian update lagged, block", 1,
+     [F + "Jacobian operator=matrix", N + "Jacobian update=lagged",
+      L + "Preconditioner=block"]),
+    ("matrix-free Jacobian (the scene's), block", 1,
+     [F + "Jacobian operator=matrix-free", L + "Preconditioner=block"]),
+    ("matrix-free Jacobian, block, Newton relative tolerance 1e-6", 1,
+     [F + "Jacobian operator=matrix-free", L + "Preconditioner=block",
+      N + "Relative tolerance=1e-6"]),
+    ("assembled Jacobian, Jacobian update adaptive (the default), block", 2,
+     [F + "Jacobian operator=matrix", N + "Jacobian update=adaptive",
+      L + "Preconditioner=block"]),
+    ("assembled Jacobian, Jacobian update lagged, block", 2,
+     [F + "Jacobian operator=matrix", N + "Jacobian update=lagged",
+      L + "Preconditioner=block"]),
+    ("matrix-free Jacobian (the scene's), block", 2,
+     [F + "Jacobian operator=matrix-free", L + "Preconditioner=block"]),
 ]
+NOTE = ('Jacobian [s]: the matrix assemblies (matrix-free rows: only the one the preconditioner was built from); residual [s]: the residual evaluations (matrix-free: each also stores the linearization the operator applies). Speed-up from 2 ranks, T_1 / T_2 of the same solver: ')
 PHASES = [("Jacobian [s]", ["fluid: assemble Jacobian"]),
           ("residual [s]", ["fluid: assemble residual"]),
           ("preconditioner setup [s]", ["fluid preconditioner setup"]),
@@ -49,7 +60,7 @@ def main():
             "Time/End time=%.17g" % (steps * DT),
             "Fluid/Initial conditions/Velocity=0; 0; " + horner(u, s2),
             "Fluid/Initial conditions/Velocity time derivative=0; 0; " + horner(du, s2)]
-    rows, first = [], {}
+    rows, first, walls = [], {}, {}
     for name, np_, extra in CONFIGS:
         slug = "".join(c for c in name if c.isalnum())[:40]
         info, csv_rows = bc.run(PRM, base + extra, os.path.join(
@@ -59,6 +70,7 @@ def main():
         dofs = info["dofs"]["total"]
         thr = dofs * info["steps"] / (wall * np_)
         first.setdefault(np_, wall)
+        walls[(name, np_)] = wall
         counters = info.get("counters", {})
         n = max(1, info["nonlinear_iterations"])
         rows.append([name, np_, dofs, info["steps"], info["nonlinear_iterations"],
@@ -80,6 +92,9 @@ def main():
            "against the first row of the same rank count. Errors: max over the steps of "
            "|Q - Q_exact| and |w_c - w_c,exact| relative to their maxima.\n\n"
            % (time.strftime("%Y-%m-%d"), bc.machine(), time.time() - t0, ref, steps, DT))
+    md += ("%s%s.\n\n" % (NOTE, ", ".join(
+        "%s %.2f" % (name, walls[(name, 1)] / walls[(name, 2)])
+        for name, np_, _ in CONFIGS if np_ == 2 and (name, 1) in walls)))
     md += bc.table(["solver", "ranks", "DoFs", "steps", "Newton", "GMRES / Newton",
                     "Jacobians", "preconditioner setups"] + [p for p, _ in PHASES] +
                    ["wall [s]", "speed-up", "DoF x steps / (s core)", "peak MB per rank",

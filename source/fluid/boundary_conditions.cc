@@ -35,6 +35,13 @@ namespace valvefsi
 
   template <int dim>
   bool
+  FluidBoundaryCondition<dim>::face_terms_in_matrix() const
+  {
+    return backflow > 0;
+  }
+
+  template <int dim>
+  bool
   FluidBoundaryCondition<dim>::is_time_dependent() const
   {
     return false;
@@ -677,6 +684,12 @@ namespace valvefsi
 
       bool
       has_face_terms() const override
+      {
+        return true;
+      }
+
+      bool
+      face_terms_in_matrix() const override
       {
         return true;
       }

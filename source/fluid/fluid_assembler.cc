@@ -163,6 +163,7 @@ namespace valvefsi
     /// the wall cells' values on the reference configuration
     std::unique_ptr<dealii::FEValues<dim>> wall_values;
     LocalSystem<dim>                       local;
+    VmsCoefficients                        kernel_coefficients;
     VmsKernel<dim>                         kernel;
     double                                 cf; ///< d u_{n+alpha_f}/d u_{n+1}
     bool                                   has_force;
@@ -250,8 +251,9 @@ namespace valvefsi
                        dealii::update_normal_vectors |
                        dealii::update_inverse_jacobians)
     , local(assembler.fe_scalar.n_dofs_per_cell())
-    , kernel(
+    , kernel_coefficients(
         vms_coefficients(assembler.params, options.cf, options.cm, options.dt))
+    , kernel(kernel_coefficients)
     , cf(options.cf)
     , has_force(!assembler.body_force->is_zero())
     , has_scaling(assembler.scaling->text() != "1")
@@ -339,6 +341,17 @@ namespace valvefsi
     if (scratch.has_scaling)
       scaling->function().set_time(options.time);
     update_local_indices(*fields.state);
+    VmsLinearization<dim> *lin = options.linearization;
+    const unsigned int     n_q = cell_quadrature.size();
+    if (lin != nullptr)
+      {
+        lin->coefficients = scratch.kernel_coefficients;
+        lin->n_q          = n_q;
+        const auto n      = dof_handler.get_triangulation().n_active_cells();
+        lin->values.resize(n * n_q);
+        lin->fluxes.resize(n * n_q);
+        lin->fluid_cell.assign(n, false);
+      }
 
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
@@ -364,7 +377,17 @@ namespace valvefsi
             scratch.cell_scaling = 1;
             for (const auto *term : cell_terms)
               scratch.cell_scaling *= term->tau_m_scaling(cell);
-            assemble_vms_cell(with_matrix, scratch);
+            if (lin != nullptr)
+              {
+                const auto c       = cell->active_cell_index();
+                lin->fluid_cell[c] = true;
+                assemble_vms_cell(with_matrix,
+                                  scratch,
+                                  &lin->values[c * n_q],
+                                  &lin->fluxes[c * n_q]);
+              }
+            else
+              assemble_vms_cell(with_matrix, scratch);
             add_extra_cell_terms(cell, options, with_matrix, scratch);
           }
         blocks_to_local(with_matrix, scratch);
@@ -503,13 +526,21 @@ namespace valvefsi
 
   template <int dim>
   void
-  FluidAssembler<dim>::assemble_vms_cell(const bool   with_matrix,
-                                         ScratchData &s) const
+  FluidAssembler<dim>::assemble_vms_cell(
+    const bool           with_matrix,
+    ScratchData         &s,
+    VmsPointValues<dim> *store_values,
+    VmsPointFluxes<dim> *store_fluxes) const
   {
     for (unsigned int q = 0; q < cell_quadrature.size(); ++q)
       {
         gather_point(q, s);
         s.kernel.point_fluxes(s.point, s.fluxes);
+        if (store_values != nullptr)
+          {
+            store_values[q] = s.point;
+            store_fluxes[q] = s.fluxes;
+          }
         s.kernel.add_residual(s.fluxes, s.shapes, s.Rv.data());
         if (with_matrix)
           s.kernel.add_tangent(s.point, s.fluxes, s.shapes, s.K.data());

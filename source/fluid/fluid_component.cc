@@ -289,6 +289,9 @@ namespace valvefsi
              "direct" :
              "GMRES + " +
                LinearSolverParameters::name(linear_params.preconditioner));
+    if (params.matrix_free)
+      d += " on the matrix-free Jacobian (the matrix only for the "
+           "preconditioner)";
     return d;
   }
 

@@ -95,6 +95,18 @@ namespace valvefsi
                       "0",
                       Integer(0, 10),
                       "Gauss points per direction; 0 means k + 1.");
+    prm.declare_entry(
+      "Jacobian operator",
+      "matrix",
+      Selection("matrix|matrix-free"),
+      "What GMRES multiplies with: 'matrix', the assembled Jacobian; "
+      "'matrix-free', the exact Jacobian of the current iterate applied by "
+      "sum factorization (MatrixFreeJacobian), so that every Newton step is "
+      "exact and the matrix is assembled only when the preconditioner is "
+      "built (Jacobian update then has no effect). For fluid cells on a "
+      "fixed mesh whose boundary terms do not enter the matrix: no wall, no "
+      "immersed terms, no Nitsche conditions, no backflow stabilization, "
+      "GMRES only.");
     prm.declare_entry("Body force",
                       zero_expression(dim),
                       Anything(),
@@ -143,6 +155,7 @@ namespace valvefsi
     viscosity         = prm.get_double("Viscosity");
     degree            = prm.get_integer("Degree");
     quadrature_points = prm.get_integer("Quadrature points");
+    matrix_free       = prm.get("Jacobian operator") == "matrix-free";
     body_force        = prm.get("Body force");
     prm.enter_subsection("Initial conditions");
     initial_velocity      = prm.get("Velocity");

@@ -63,6 +63,65 @@ namespace valvefsi
 
     if (geometry.kinematics != nullptr)
       setup_mesh_velocity();
+    if (params.matrix_free)
+      setup_matrix_free();
+  }
+
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::setup_matrix_free()
+  {
+    const std::string entry = "Jacobian operator";
+    check_input(solver.parameters().solver ==
+                  LinearSolverParameters::Solver::gmres,
+                "Fluid",
+                entry,
+                "'matrix-free' needs Fluid/Linear solver/Solver = gmres.");
+    check_input(wall == nullptr,
+                "Fluid",
+                entry,
+                "'matrix-free' applies the fluid cells' terms only; a scene "
+                "with a conforming wall needs 'matrix'.");
+    check_input(geometry.kinematics == nullptr,
+                "Fluid",
+                entry,
+                "'matrix-free' needs a fixed mesh; a scene with mesh motion "
+                "needs 'matrix'.");
+    for (const auto &b : bcs)
+      check_input(!b.second->face_terms_in_matrix(),
+                  "Fluid",
+                  entry,
+                  "'matrix-free' applies no boundary terms; the Nitsche "
+                  "condition or backflow stabilization on boundary " +
+                    std::to_string(b.first) + " needs 'matrix'.");
+    const unsigned int n_q_1d = static_cast<unsigned int>(
+      std::lround(std::pow(fluid_assembler->quadrature().size(), 1.0 / dim)));
+    matrix_free_jacobian = std::make_unique<MatrixFreeJacobian<dim>>();
+    matrix_free_jacobian->reinit(*geometry.step,
+                                 dofs,
+                                 zero_constraints,
+                                 n_q_1d);
+    preconditioner_residual.reinit(owned, context.mpi_communicator);
+  }
+
+
+
+  template <int dim>
+  const dealii::TrilinosWrappers::SparseMatrix &
+  FluidSolver<dim>::jacobian_for_preconditioner(const TimeStepInfo *step)
+  {
+    // The current iterate's fields are in place (compute_fields ran in
+    // set_iterate); the Newton residual must survive: assemble into a
+    // separate vector.
+    std::swap(residual, preconditioner_residual);
+    assemble_matrix = true;
+    assemble_residual(step, true);
+    assemble_matrix = false;
+    std::swap(residual, preconditioner_residual);
+    matrix_free_jacobian->set_linearization(linearization, jacobian);
+    return jacobian;
   }
 
 
@@ -682,14 +741,21 @@ namespace valvefsi
   FluidSolver<dim>::assemble_residual(const TimeStepInfo *step,
                                       const bool          with_matrix)
   {
+    // (matrix-free: a residual for Newton stores its linearization; the
+    // matrix is assembled only for the preconditioner, when
+    // jacobian_for_preconditioner() sets assemble_matrix)
+    const bool matrix =
+      with_matrix && (matrix_free_jacobian == nullptr || assemble_matrix);
     dealii::TimerOutput::Scope            scope(context.timer,
-                                     with_matrix ? "fluid: assemble Jacobian" :
-                                                              "fluid: assemble residual");
+                                     matrix ? "fluid: assemble Jacobian" :
+                                                         "fluid: assemble residual");
     dealii::Timer                         timer;
     typename FluidAssembler<dim>::Fields  fields;
     typename FluidAssembler<dim>::Options options;
     fields.state   = &state_ghosted;
-    options.matrix = with_matrix;
+    options.matrix = matrix;
+    if (matrix_free_jacobian != nullptr && with_matrix)
+      options.linearization = &linearization;
     update_flow_rates(step, with_matrix);
     if (step != nullptr && geometry.kinematics != nullptr)
       fields.mesh_velocity = &mesh_velocity_step;
@@ -719,9 +785,9 @@ namespace valvefsi
     fluid_assembler->assemble(fields,
                               options,
                               zero_constraints,
-                              with_matrix ? &jacobian : nullptr,
+                              options.matrix ? &jacobian : nullptr,
                               residual);
-    if (with_matrix)
+    if (options.matrix)
       {
         jacobian_key = {step != nullptr, options.cf, options.cm, options.dt};
         ++n_jacobians;
@@ -760,15 +826,24 @@ namespace valvefsi
       return fluid.assemble_residual(step, with_jacobian);
     }
 
+    /// Matrix-free: every residual stores the linearization the
+    /// operator applies, so the Jacobian is always the current one.
+    bool
+    jacobian_with_every_residual() const override
+    {
+      return fluid.matrix_free_jacobian != nullptr;
+    }
+
     /// The last Jacobian belongs to a time step with the same chain-rule
     /// factors and tau_M step size, on the same unknowns (the iterate and
     /// the geometry may have moved on: a chord step, which 'lagged'
-    /// corrects by a new assembly when the residual falls too slowly).
+    /// corrects by a new assembly when the residual falls too slowly);
+    /// never with the matrix-free Jacobian, which is always current.
     bool
     jacobian_reusable() const override
     {
       const auto &k = fluid.jacobian_key;
-      if (step == nullptr || !k.valid)
+      if (step == nullptr || !k.valid || fluid.matrix_free_jacobian != nullptr)
         return false;
       // (a fixed step size is t_{n+1} - t_n up to rounding)
       const auto same = [](const double a, const double b) {
@@ -788,12 +863,30 @@ namespace valvefsi
       {
         dealii::TimerOutput::Scope scope(fluid.context.timer,
                                          "fluid: linear solve");
-        lin = fluid.solver.solve(fluid.jacobian,
-                                 fluid.update,
-                                 fluid.residual,
-                                 first_iteration,
-                                 tolerance,
-                                 fluid.low_rank);
+        if (fluid.matrix_free_jacobian != nullptr)
+          {
+            auto &mf = *fluid.matrix_free_jacobian;
+            lin      = fluid.solver.solve(
+              [&mf](dealii::TrilinosWrappers::MPI::Vector       &dst,
+                    const dealii::TrilinosWrappers::MPI::Vector &src) {
+                mf.vmult(dst, src);
+              },
+              [this]() -> const dealii::TrilinosWrappers::SparseMatrix      &{
+                return fluid.jacobian_for_preconditioner(step);
+              },
+              fluid.update,
+              fluid.residual,
+              first_iteration,
+              tolerance,
+              fluid.low_rank);
+          }
+        else
+          lin = fluid.solver.solve(fluid.jacobian,
+                                   fluid.update,
+                                   fluid.residual,
+                                   first_iteration,
+                                   tolerance,
+                                   fluid.low_rank);
       }
       fluid.zero_constraints.distribute(fluid.update);
       return lin.newton_outcome();
@@ -1108,6 +1201,11 @@ namespace valvefsi
   FluidSolver<dim>::add_cell_terms(const FluidCellTerms<dim> *term)
   {
     Assert(fluid_assembler, dealii::ExcInternalError());
+    check_input(matrix_free_jacobian == nullptr,
+                "Fluid",
+                "Jacobian operator",
+                "'matrix-free' applies the VMS terms only; a scene with "
+                "immersed terms in the fluid cells needs 'matrix'.");
     fluid_assembler->add_cell_terms(term);
   }
 

@@ -96,6 +96,21 @@ namespace valvefsi
     for (auto &row : blocks)
       for (auto &b : row)
         b.reset();
+    velocity_matrix.clear();
+  }
+
+
+
+  Epetra_CrsMatrix &
+  BlockTriangularPreconditioner::velocity_block()
+  {
+    if (blocks[0][0] != nullptr)
+      return *blocks[0][0];
+    Assert(velocity_matrix.m() > 0, dealii::ExcInternalError());
+    // (the wrapper gives only const access to its Epetra matrix; its values
+    // are replaced in place, on the same pattern, before the ILU that reads
+    // them is built again)
+    return const_cast<Epetra_CrsMatrix &>(velocity_matrix.trilinos_matrix());
   }
 
 
@@ -103,12 +118,15 @@ namespace valvefsi
   void
   BlockTriangularPreconditioner::extract(const Epetra_CrsMatrix &A)
   {
-    const bool fresh = blocks[0][0] == nullptr;
+    const bool fresh = blocks[1][1] == nullptr;
     if (fresh)
       for (unsigned int b = 0; b < 2; ++b)
         for (unsigned int c = 0; c < 2; ++c)
           blocks[b][c] =
             std::make_unique<Epetra_CrsMatrix>(Copy, *maps[b], 0, false);
+    std::array<std::array<Epetra_CrsMatrix *, 2>, 2> target{
+      {{{&velocity_block(), blocks[0][1].get()}},
+       {{blocks[1][0].get(), blocks[1][1].get()}}}};
     // (a rebuild replaces every entry: each is one entry of a monolithic row)
 
     std::array<std::vector<double>, 2> values;
@@ -137,11 +155,11 @@ namespace valvefsi
           if (!values[c].empty())
             {
               const int err =
-                fresh ? blocks[b][c]->InsertGlobalValues(row,
+                fresh ? target[b][c]->InsertGlobalValues(row,
                                                          values[c].size(),
                                                          values[c].data(),
                                                          indices[c].data()) :
-                        blocks[b][c]->ReplaceGlobalValues(row,
+                        target[b][c]->ReplaceGlobalValues(row,
                                                           values[c].size(),
                                                           values[c].data(),
                                                           indices[c].data());
@@ -165,7 +183,7 @@ namespace valvefsi
   {
     // P = C diag(A)^{-1} B
     Epetra_Vector d_inverse(*maps[0]);
-    blocks[0][0]->ExtractDiagonalCopy(d_inverse);
+    velocity_block().ExtractDiagonalCopy(d_inverse);
     for (int i = 0; i < d_inverse.MyLength(); ++i)
       d_inverse[i] = d_inverse[i] != 0 ? 1.0 / d_inverse[i] : 1.0;
     Epetra_CrsMatrix scaled(*blocks[0][1]);
@@ -274,7 +292,12 @@ namespace valvefsi
     if (data.velocity_ilu)
       {
         auto p = std::make_unique<dealii::TrilinosWrappers::PreconditionILU>();
-        velocity_matrix.reinit(*blocks[0][0], true);
+        if (blocks[0][0] != nullptr)
+          {
+            // the first build: A moves into the wrapper ILU needs
+            velocity_matrix.reinit(*blocks[0][0], true);
+            blocks[0][0].reset();
+          }
         p->initialize(velocity_matrix, data.velocity_ilu_data);
         velocity = std::move(p);
       }

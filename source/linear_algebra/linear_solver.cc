@@ -282,17 +282,30 @@ namespace valvefsi
       mutable dealii::TrilinosWrappers::SolverDirect solver;
     };
 
-    /// matrix + sum_j c_j v_j v_j^T
+    /// The operator as deal.II's solvers take it.
+    struct FunctionOperator
+    {
+      const LinearSolver::Operator &op;
+
+      void
+      vmult(dealii::TrilinosWrappers::MPI::Vector       &dst,
+            const dealii::TrilinosWrappers::MPI::Vector &src) const
+      {
+        op(dst, src);
+      }
+    };
+
+    /// A + sum_j c_j v_j v_j^T
     struct LowRankOperator
     {
-      const dealii::TrilinosWrappers::SparseMatrix &matrix;
+      const LinearSolver::Operator                 &op;
       const std::vector<LinearSolver::LowRankTerm> &terms;
 
       void
       vmult(dealii::TrilinosWrappers::MPI::Vector       &dst,
             const dealii::TrilinosWrappers::MPI::Vector &src) const
       {
-        matrix.vmult(dst, src);
+        op(dst, src);
         for (const auto &t : terms)
           dst.add(t.coefficient * (*t.vector * src), *t.vector);
       }
@@ -486,9 +499,9 @@ namespace valvefsi
 
 
   LinearSolver::Result
-  LinearSolver::iterate(const dealii::TrilinosWrappers::SparseMatrix &A,
-                        dealii::TrilinosWrappers::MPI::Vector        &x,
-                        const dealii::TrilinosWrappers::MPI::Vector  &b,
+  LinearSolver::iterate(const Operator                              &A,
+                        dealii::TrilinosWrappers::MPI::Vector       &x,
+                        const dealii::TrilinosWrappers::MPI::Vector &b,
                         const unsigned int              max_iterations,
                         const std::vector<LowRankTerm> &low_rank)
   {
@@ -505,7 +518,7 @@ namespace valvefsi
     try
       {
         if (low_rank.empty())
-          gmres.solve(A, x, b, *active);
+          gmres.solve(FunctionOperator{A}, x, b, *active);
         else
           {
             const LowRankOperator op{A, low_rank};
@@ -535,7 +548,6 @@ namespace valvefsi
                       const std::vector<LowRankTerm>               &low_rank)
   {
     relative_tolerance = tolerance;
-    using Rebuild      = LinearSolverParameters::Rebuild;
     if (params.solver == LinearSolverParameters::Solver::direct)
       {
         dealii::Timer                          timer;
@@ -555,13 +567,59 @@ namespace valvefsi
         return r;
       }
 
+    return solve_iteratively(
+      [&A](dealii::TrilinosWrappers::MPI::Vector       &dst,
+           const dealii::TrilinosWrappers::MPI::Vector &src) {
+        A.vmult(dst, src);
+      },
+      [&A]() -> const dealii::TrilinosWrappers::SparseMatrix & { return A; },
+      x,
+      b,
+      new_step,
+      low_rank);
+  }
+
+
+
+  LinearSolver::Result
+  LinearSolver::solve(
+    const Operator &op,
+    const std::function<const dealii::TrilinosWrappers::SparseMatrix &()>
+                                                &matrix_for_preconditioner,
+    dealii::TrilinosWrappers::MPI::Vector       &x,
+    const dealii::TrilinosWrappers::MPI::Vector &b,
+    const bool                                   new_step,
+    const double                                 tolerance,
+    const std::vector<LowRankTerm>              &low_rank)
+  {
+    AssertThrow(params.solver == LinearSolverParameters::Solver::gmres,
+                dealii::ExcMessage(
+                  "A matrix-free operator needs the iterative solver."));
+    relative_tolerance = tolerance;
+    return solve_iteratively(
+      op, matrix_for_preconditioner, x, b, new_step, low_rank);
+  }
+
+
+
+  LinearSolver::Result
+  LinearSolver::solve_iteratively(
+    const Operator &A,
+    const std::function<const dealii::TrilinosWrappers::SparseMatrix &()>
+                                                &matrix_for_preconditioner,
+    dealii::TrilinosWrappers::MPI::Vector       &x,
+    const dealii::TrilinosWrappers::MPI::Vector &b,
+    const bool                                   new_step,
+    const std::vector<LowRankTerm>              &low_rank)
+  {
+    using Rebuild = LinearSolverParameters::Rebuild;
     bool rebuild =
       !valid || params.rebuild == Rebuild::always ||
       (params.rebuild == Rebuild::every_step && new_step) ||
       (params.rebuild == Rebuild::adaptive &&
        (last_failed || last_iterations > params.rebuild_iterations));
     if (rebuild)
-      build(A);
+      build(matrix_for_preconditioner());
     // With a reused preconditioner, give up early (at twice the rebuild
     // threshold) rather than iterate to the limit with a stale one.
     Result r  = iterate(A,
@@ -576,7 +634,7 @@ namespace valvefsi
       {
         // A stale preconditioner may be the reason: rebuild and retry once.
         const unsigned int spent = r.iterations;
-        build(A);
+        build(matrix_for_preconditioner());
         r = iterate(A, x, b, params.max_iterations, low_rank);
         r.iterations += spent;
         r.rebuilt = true;

@@ -70,6 +70,15 @@ namespace valvefsi
     has_face_terms() const;
 
     /**
+     * Whether the face terms add to the Jacobian matrix: the backflow
+     * stabilization and the Nitsche terms do; a traction given as data does
+     * not (the flow-rate coupling's derivative is a separate low-rank
+     * term). A matrix-free Jacobian (cell terms only) needs this false.
+     */
+    virtual bool
+    face_terms_in_matrix() const;
+
+    /**
      * Add the face terms at one quadrature point to the local residual and,
      * if @p with_matrix, to the local Jacobian (derivatives with respect to
      * the unknowns u_{n+1}, p, using the chain-rule factor data.cf).

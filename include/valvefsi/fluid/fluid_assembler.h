@@ -14,6 +14,7 @@
 #include <valvefsi/coupling/fluid_cell_terms.h>
 #include <valvefsi/fluid/boundary_condition.h>
 #include <valvefsi/fluid/fluid_parameters.h>
+#include <valvefsi/fluid/vms_linearization.h>
 
 #include <map>
 #include <memory>
@@ -99,6 +100,9 @@ namespace valvefsi
       /// derivatives of the wall's displacement, velocity and acceleration
       /// with respect to the unknown u_{n+1}
       typename ConformingRegionKernel<dim>::Factors wall_factors;
+      /// if set: the point values and fluxes of every fluid cell's
+      /// quadrature points are stored there (for MatrixFreeJacobian)
+      VmsLinearization<dim> *linearization = nullptr;
     };
 
     /// Flow rate Q = int (u - uhat).n ds through the boundaries of one
@@ -196,9 +200,13 @@ namespace valvefsi
     void
     gather_point(const unsigned int q, ScratchData &scratch) const;
 
-    /// 2b. The VMS residual (and tangent) of a fluid cell, point by point.
+    /// 2b. The VMS residual (and tangent) of a fluid cell, point by point;
+    /// with @p store, its point values and fluxes go there.
     void
-    assemble_vms_cell(const bool with_matrix, ScratchData &scratch) const;
+    assemble_vms_cell(const bool           with_matrix,
+                      ScratchData         &scratch,
+                      VmsPointValues<dim> *store_values = nullptr,
+                      VmsPointFluxes<dim> *store_fluxes = nullptr) const;
 
     /// 3. A wall cell: the wall's region kernel on the reference
     /// configuration.

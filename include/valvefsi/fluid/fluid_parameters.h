@@ -22,7 +22,9 @@ namespace valvefsi
     double       viscosity         = 1e-3; ///< dynamic viscosity mu
     unsigned int degree            = 1;
     unsigned int quadrature_points = 0; ///< 0: degree + 1
-    std::string  body_force;            ///< per unit mass
+    /// Jacobian operator = matrix-free (MatrixFreeJacobian in GMRES)
+    bool        matrix_free = false;
+    std::string body_force; ///< per unit mass
 
     std::string initial_velocity;
     std::string initial_pressure;

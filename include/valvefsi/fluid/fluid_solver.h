@@ -18,6 +18,7 @@
 #include <valvefsi/fluid/boundary_condition.h>
 #include <valvefsi/fluid/fluid_assembler.h>
 #include <valvefsi/fluid/fluid_parameters.h>
+#include <valvefsi/fluid/matrix_free_jacobian.h>
 #include <valvefsi/linear_algebra/extrapolation_error.h>
 #include <valvefsi/linear_algebra/linear_solver.h>
 
@@ -364,6 +365,25 @@ namespace valvefsi
     };
     JacobianKey  jacobian_key;
     unsigned int n_jacobians = 0; ///< Jacobian assemblies (for run.json)
+
+    /// Jacobian operator = matrix-free: the operator, the linearization
+    /// of the last residual evaluation it applies, and the residual the
+    /// matrix assembly for the preconditioner writes (not the Newton's).
+    std::unique_ptr<MatrixFreeJacobian<dim>> matrix_free_jacobian;
+    VmsLinearization<dim>                    linearization;
+    dealii::TrilinosWrappers::MPI::Vector    preconditioner_residual;
+    bool                                     assemble_matrix =
+      false; ///< matrix-free: this assembly is the matrix's
+
+    /// Matrix-free: check that the scene's terms are all cell terms of
+    /// fluid cells on a fixed mesh, and set the operator up.
+    void
+    setup_matrix_free();
+
+    /// Matrix-free: assemble the Jacobian at the current iterate of
+    /// @p step for the preconditioner (the Newton residual stays).
+    const dealii::TrilinosWrappers::SparseMatrix &
+    jacobian_for_preconditioner(const TimeStepInfo *step);
 
     // owned vectors
     dealii::TrilinosWrappers::MPI::Vector iterate;      ///< u_{n+1}, P

@@ -103,6 +103,38 @@ namespace valvefsi
   };
 
   /**
+   * A variation of the unknowns at one quadrature point, for the
+   * directional derivative of the residual (VmsKernel::linearized_fluxes):
+   * the velocity variation at t_{n+1} (value, gradient and
+   * div(grad du + grad du^T)) and the pressure variation with its gradient.
+   */
+  template <int dim>
+  struct VmsPointVariation
+  {
+    dealii::Tensor<1, dim> du;
+    dealii::Tensor<1, dim> visc; ///< div(grad du + grad du^T)
+    dealii::Tensor<2, dim> grad_du;
+    dealii::Tensor<1, dim> grad_dp;
+    double                 dp = 0;
+  };
+
+  /**
+   * The directional derivative of the residual fluxes at one point:
+   *
+   *   dR_{i,a} = N_a dA_i + dN_a . dB_i,   dR_{p,a} = N_a dC - dN_a . dvp
+   *
+   * (the matrix-free counterpart of add_tangent's columns).
+   */
+  template <int dim>
+  struct VmsFluxVariation
+  {
+    dealii::Tensor<1, dim> dA;
+    dealii::Tensor<2, dim> dB;
+    dealii::Tensor<1, dim> dvp; ///< variation of u'
+    double                 dC = 0;
+  };
+
+  /**
    * The residual-based variational multiscale (VMS) formulation of the
    * ALE Navier-Stokes equations at one quadrature point (Bazilevs et al.
    * 2007; Hsu et al. 2015, Eqs. (11)-(18)). It works on point values only
@@ -156,6 +188,17 @@ namespace valvefsi
                 const VmsPointFluxes<dim> &fl,
                 const VmsShapes<dim>      &shapes,
                 double                    *K) const;
+
+    /**
+     * The exact directional derivative of the point's residual fluxes
+     * along the variation @p d (the same linearization as add_tangent(),
+     * contracted with d instead of expanded over the trial functions).
+     */
+    DEAL_II_ALWAYS_INLINE inline void
+    linearized_fluxes(const VmsPointValues<dim>    &v,
+                      const VmsPointFluxes<dim>    &fl,
+                      const VmsPointVariation<dim> &d,
+                      VmsFluxVariation<dim>        &out) const;
 
   private:
     /// The products of the point that every trial function reuses.
@@ -324,6 +367,60 @@ namespace valvefsi
                   0.0,
                   K);
       }
+  }
+
+
+
+  template <int dim>
+  DEAL_II_ALWAYS_INLINE inline void
+  VmsKernel<dim>::linearized_fluxes(const VmsPointValues<dim>    &v,
+                                    const VmsPointFluxes<dim>    &fl,
+                                    const VmsPointVariation<dim> &d,
+                                    VmsFluxVariation<dim>        &out) const
+  {
+    const double rho = c.rho;
+    const double cf  = c.cf;
+    const auto  &adv = fl.adv;
+    const auto  &vp  = fl.vp;
+    // d a = cf du; d (du/dt + grad u a) = cm du + cf (grad du a + grad u du)
+    const dealii::Tensor<1, dim> dadv = cf * d.du;
+    const dealii::Tensor<1, dim> dconv =
+      c.cm * d.du + cf * (d.grad_du * adv) + v.grad_u * dadv;
+    const dealii::Tensor<1, dim> drm =
+      rho * dconv + d.grad_dp - (cf * c.mu) * d.visc;
+    // d tau_M = -tau_M^3 / s^2 (G a) . d a
+    const double dtau_m =
+      -fl.tau_m * fl.tau_m * fl.tau_m / (v.s * v.s) * ((v.G * adv) * dadv);
+    out.dvp             = (dtau_m / fl.tau_m) * vp - (fl.tau_m / rho) * drm;
+    const double dtau_c = -fl.tau_c * dtau_m / fl.tau_m;
+    const double ddiv   = cf * dealii::trace(d.grad_du);
+    const double dpp    = -rho * (dtau_c * fl.div_u + fl.tau_c * ddiv);
+    const dealii::Tensor<1, dim> dg =
+      v.grad_u * out.dvp + cf * (d.grad_du * vp);
+    const double dtb =
+      -fl.tau_bar * fl.tau_bar * fl.tau_bar * ((v.G * vp) * out.dvp);
+
+    out.dA = rho * dconv;
+    if (c.cross)
+      out.dA += rho * dg;
+    auto &dB = out.dB;
+    dB       = (cf * c.mu) * (d.grad_du + dealii::transpose(d.grad_du));
+    for (unsigned int i = 0; i < dim; ++i)
+      {
+        dB[i][i] -= d.dp + dpp;
+        for (unsigned int k = 0; k < dim; ++k)
+          {
+            dB[i][k] -= rho * (dadv[k] * vp[i] + adv[k] * out.dvp[i]);
+            if (c.reynolds)
+              dB[i][k] -= rho * (out.dvp[k] * vp[i] + vp[k] * out.dvp[i]);
+            if (fl.tau_bar > 0)
+              dB[i][k] +=
+                rho *
+                (dtb * vp[k] * fl.grad_u_vp[i] +
+                 fl.tau_bar * (out.dvp[k] * fl.grad_u_vp[i] + vp[k] * dg[i]));
+          }
+      }
+    out.dC = ddiv;
   }
 
 

@@ -93,6 +93,14 @@ namespace valvefsi
     void
     make_schur(const bool compact);
 
+    /**
+     * The velocity block A: blocks[0][0], or, once the velocity ILU was
+     * built, the matrix it was built from (velocity_matrix), into which
+     * later rebuilds copy A directly, so that A is stored once.
+     */
+    Epetra_CrsMatrix &
+    velocity_block();
+
     std::vector<std::vector<bool>>
     block_modes(const std::vector<std::vector<bool>> &modes,
                 const unsigned int                    block) const;

@@ -10,6 +10,7 @@
 #include <valvefsi/linear_algebra/block_preconditioner.h>
 #include <valvefsi/linear_algebra/newton_problem.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -174,6 +175,28 @@ namespace valvefsi
           const double                                  tolerance,
           const std::vector<LowRankTerm>               &low_rank = {});
 
+    /// dst = A src.
+    using Operator =
+      std::function<void(dealii::TrilinosWrappers::MPI::Vector &,
+                         const dealii::TrilinosWrappers::MPI::Vector &)>;
+
+    /**
+     * As solve(), with the operator @p op instead of the matrix (GMRES
+     * only): the preconditioner is built from the matrix that
+     * @p matrix_for_preconditioner returns, which is called only when a
+     * (re)build is due, e.g. to assemble the Jacobian at the current
+     * iterate.
+     */
+    Result
+    solve(const Operator &op,
+          const std::function<const dealii::TrilinosWrappers::SparseMatrix &()>
+                                                &matrix_for_preconditioner,
+          dealii::TrilinosWrappers::MPI::Vector &x,
+          const dealii::TrilinosWrappers::MPI::Vector &b,
+          const bool                                   new_step,
+          const double                                 tolerance,
+          const std::vector<LowRankTerm>              &low_rank = {});
+
     /// Wall time spent in building preconditioners and in iterating.
     double       setup_time = 0;
     double       solve_time = 0;
@@ -184,11 +207,23 @@ namespace valvefsi
     build(const dealii::TrilinosWrappers::SparseMatrix &matrix);
 
     Result
-    iterate(const dealii::TrilinosWrappers::SparseMatrix &matrix,
-            dealii::TrilinosWrappers::MPI::Vector        &x,
-            const dealii::TrilinosWrappers::MPI::Vector  &b,
-            const unsigned int                            max_iterations,
-            const std::vector<LowRankTerm>               &low_rank);
+    iterate(const Operator                              &op,
+            dealii::TrilinosWrappers::MPI::Vector       &x,
+            const dealii::TrilinosWrappers::MPI::Vector &b,
+            const unsigned int                           max_iterations,
+            const std::vector<LowRankTerm>              &low_rank);
+
+    /// The rebuild rule and the retry with a new preconditioner, for
+    /// both forms of solve().
+    Result
+    solve_iteratively(
+      const Operator &op,
+      const std::function<const dealii::TrilinosWrappers::SparseMatrix &()>
+                                                  &matrix_for_preconditioner,
+      dealii::TrilinosWrappers::MPI::Vector       &x,
+      const dealii::TrilinosWrappers::MPI::Vector &b,
+      const bool                                   new_step,
+      const std::vector<LowRankTerm>              &low_rank);
 
     const LinearSolverParameters  &params;
     std::vector<std::vector<bool>> constant_modes;

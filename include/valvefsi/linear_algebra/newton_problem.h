@@ -57,8 +57,9 @@ namespace valvefsi
      * true: every residual is evaluated together with its Jacobian (the
      * line search then passes true, and no second assembly at the same
      * iterate follows). For problems whose residual and tangent come out
-     * of one pass, e.g. the shell with its contact search, and which use
-     * neither line search nor Jacobian reuse.
+     * of one pass: the shell with its contact search, and the fluid with
+     * the matrix-free Jacobian (each residual stores the linearization its
+     * operator applies). Jacobian update has no effect for them.
      */
     virtual bool
     jacobian_with_every_residual() const
