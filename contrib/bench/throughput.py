@@ -41,7 +41,10 @@ CONFIGS = [
     ("matrix-free Jacobian (the scene's), block", 2,
      [F + "Jacobian operator=matrix-free", L + "Preconditioner=block"]),
 ]
-NOTE = ('Jacobian [s]: the matrix assemblies (matrix-free rows: only the one the preconditioner was built from); residual [s]: the residual evaluations (matrix-free: each also stores the linearization the operator applies). Speed-up from 2 ranks, T_1 / T_2 of the same solver: ')
+NOTE = ("Jacobian [s]: the matrix assemblies (matrix-free rows: only the one the "
+        "preconditioner was built from); residual [s]: the residual evaluations "
+        "(matrix-free: each also stores the linearization the operator applies). "
+        "Speed-up from 2 ranks, T_1 / T_2 of the same solver: ")
 PHASES = [("Jacobian [s]", ["fluid: assemble Jacobian"]),
           ("residual [s]", ["fluid: assemble residual"]),
           ("preconditioner setup [s]", ["fluid preconditioner setup"]),
