@@ -20,27 +20,19 @@ F, L, N = "Fluid/", "Fluid/Linear solver/", "Fluid/Nonlinear solver/"
 R, RHO, MU, T, P0, P1 = 0.5, 1.0, 0.1, 1.0, 2.0, 8.0
 DT = 0.0125
 # (name, ranks, settings); the first row is the baseline
-CONFIGS = [
-    ("assembled Jacobian, Jacobian update adaptive (the default), block", 1,
-     [F + "Jacobian operator=matrix", N + "Jacobian update=adaptive",
-      L + "Preconditioner=block"]),
-    ("assembled Jacobian, Jacobian update lagged, block", 1,
-     [F + "Jacobian operator=matrix", N + "Jacobian update=lagged",
-      L + "Preconditioner=block"]),
-    ("matrix-free Jacobian (the scene's), block", 1,
-     [F + "Jacobian operator=matrix-free", L + "Preconditioner=block"]),
-    ("matrix-free Jacobian, block, Newton relative tolerance 1e-6", 1,
-     [F + "Jacobian operator=matrix-free", L + "Preconditioner=block",
-      N + "Relative tolerance=1e-6"]),
-    ("assembled Jacobian, Jacobian update adaptive (the default), block", 2,
-     [F + "Jacobian operator=matrix", N + "Jacobian update=adaptive",
-      L + "Preconditioner=block"]),
-    ("assembled Jacobian, Jacobian update lagged, block", 2,
-     [F + "Jacobian operator=matrix", N + "Jacobian update=lagged",
-      L + "Preconditioner=block"]),
-    ("matrix-free Jacobian (the scene's), block", 2,
-     [F + "Jacobian operator=matrix-free", L + "Preconditioner=block"]),
+ASSEMBLED = [F + "Jacobian operator=matrix", L + "Preconditioner=block"]
+MATRIX_FREE = [F + "Jacobian operator=matrix-free", L + "Preconditioner=block"]
+SOLVERS = [
+    ("assembled Jacobian, Jacobian update adaptive (the default), block",
+     ASSEMBLED + [N + "Jacobian update=adaptive"], (1, 2)),
+    ("assembled Jacobian, Jacobian update lagged, block",
+     ASSEMBLED + [N + "Jacobian update=lagged"], (1, 2)),
+    ("matrix-free Jacobian (the scene's), block", MATRIX_FREE, (1, 2)),
+    ("matrix-free Jacobian, block, Newton relative tolerance 1e-6",
+     MATRIX_FREE + [N + "Relative tolerance=1e-6"], (1,)),
 ]
+CONFIGS = [(name, np_, sets) for np_ in (1, 2) for name, sets, ranks in SOLVERS
+           if np_ in ranks]
 NOTE = ("Jacobian [s]: the matrix assemblies (matrix-free rows: only the one the "
         "preconditioner was built from); residual [s]: the residual evaluations "
         "(matrix-free: each also stores the linearization the operator applies). "

@@ -377,17 +377,13 @@ namespace valvefsi
             scratch.cell_scaling = 1;
             for (const auto *term : cell_terms)
               scratch.cell_scaling *= term->tau_m_scaling(cell);
+            const auto c = cell->active_cell_index();
             if (lin != nullptr)
-              {
-                const auto c       = cell->active_cell_index();
-                lin->fluid_cell[c] = true;
-                assemble_vms_cell(with_matrix,
-                                  scratch,
-                                  &lin->values[c * n_q],
-                                  &lin->fluxes[c * n_q]);
-              }
-            else
-              assemble_vms_cell(with_matrix, scratch);
+              lin->fluid_cell[c] = true;
+            assemble_vms_cell(with_matrix,
+                              scratch,
+                              lin != nullptr ? &lin->values[c * n_q] : nullptr,
+                              lin != nullptr ? &lin->fluxes[c * n_q] : nullptr);
             add_extra_cell_terms(cell, options, with_matrix, scratch);
           }
         blocks_to_local(with_matrix, scratch);

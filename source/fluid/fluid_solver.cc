@@ -737,6 +737,18 @@ namespace valvefsi
 
 
   template <int dim>
+  typename FluidSolver<dim>::JacobianKey
+  FluidSolver<dim>::jacobian_key_of(const TimeStepInfo &step) const
+  {
+    return {true,
+            step.scheme.alpha_f,
+            step.scheme.alpha_m / (step.scheme.gamma * step.dt),
+            tau_time_step(step.dt)};
+  }
+
+
+
+  template <int dim>
   double
   FluidSolver<dim>::assemble_residual(const TimeStepInfo *step,
                                       const bool          with_matrix)
@@ -761,11 +773,12 @@ namespace valvefsi
       fields.mesh_velocity = &mesh_velocity_step;
     if (step != nullptr)
       {
-        fields.rate  = &rate_ghosted;
-        options.cf   = step->scheme.alpha_f;
-        options.cm   = step->scheme.alpha_m / (step->scheme.gamma * step->dt);
-        options.dt   = tau_time_step(step->dt);
-        options.time = step->t_alpha_f();
+        fields.rate           = &rate_ghosted;
+        const JacobianKey key = jacobian_key_of(*step);
+        options.cf            = key.cf;
+        options.cm            = key.cm;
+        options.dt            = key.dt;
+        options.time          = step->t_alpha_f();
         if (wall != nullptr)
           {
             const auto  &sc          = step->scheme;
@@ -789,7 +802,7 @@ namespace valvefsi
                               residual);
     if (options.matrix)
       {
-        jacobian_key = {step != nullptr, options.cf, options.cm, options.dt};
+        jacobian_key = step != nullptr ? jacobian_key_of(*step) : JacobianKey();
         ++n_jacobians;
       }
     assembly_time += timer.wall_time();
@@ -849,9 +862,8 @@ namespace valvefsi
       const auto same = [](const double a, const double b) {
         return std::abs(a - b) <= 1e-10 * std::abs(b);
       };
-      const double cm = step->scheme.alpha_m / (step->scheme.gamma * step->dt);
-      return same(k.cf, step->scheme.alpha_f) && same(k.cm, cm) &&
-             same(k.dt, fluid.tau_time_step(step->dt));
+      const JacobianKey now = fluid.jacobian_key_of(*step);
+      return same(k.cf, now.cf) && same(k.cm, now.cm) && same(k.dt, now.dt);
     }
 
     LinearSolve

@@ -295,7 +295,7 @@ def main():
         print("%s message contains '%s' (message: %s)"
               % ("PASS" if present else "FAIL", m, run.get("message", "")))
     for e in a.expect_run:
-        m = re.match(r"^([\w. ]+?)(<=|>=|==)(.+)$", e)
+        m = re.match(r"^([\w.]+)(<=|>=|==)(.+)$", e)
         if not m:
             raise SystemExit("bad --expect-run '%s'" % e)
         value = run

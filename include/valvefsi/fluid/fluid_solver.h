@@ -363,7 +363,12 @@ namespace valvefsi
       double cm    = 0;
       double dt    = 0;
     };
-    JacobianKey  jacobian_key;
+    JacobianKey jacobian_key;
+
+    /// The chain-rule factors and tau_M step size of a step's assembly.
+    JacobianKey
+    jacobian_key_of(const TimeStepInfo &step) const;
+
     unsigned int n_jacobians = 0; ///< Jacobian assemblies (for run.json)
 
     /// Jacobian operator = matrix-free: the operator, the linearization
