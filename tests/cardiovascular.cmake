@@ -300,12 +300,36 @@ valvefsi_test(NAME womersley/matrix-free LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/womersley.py --exe ${EXE}
   --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley-matrix-free
   --set "Fluid/Jacobian operator=matrix-free"
+  --set "Fluid/Preconditioner matrix=Jacobian"
   --tolerance 2.1e-3 --max-jacobians 2)
 valvefsi_test(NAME mpi/womersley-matrix-free-np2 LABEL quick NP 2 COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/womersley.prm
   --set "Fluid/Jacobian operator=matrix-free"
+  --set "Fluid/Preconditioner matrix=Jacobian"
   --output-dir ${OUT}/womersley-matrix-free-np2 --b-np 2 --all 1e-6
+  --floor 1e-3)
+# The same with the preconditioner built from the Q1 iso Q2 matrix (the
+# scene's; unit/fluid/q1_iso_q2 checks that matrix against Q1 on the refined
+# mesh): the same accuracy; and with hanging nodes (the cells at the inflow
+# refined once) on 2 ranks, the functionals of the Q2 Jacobian's
+# preconditioner on 1 rank to 1e-6 (GMRES tolerance: the preconditioner
+# changes the iterations, not the equations).
+valvefsi_test(NAME womersley/q1-iso-q2 LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/womersley.py --exe ${EXE}
+  --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley-q1-iso-q2
+  --set "Fluid/Jacobian operator=matrix-free"
+  --set "Fluid/Preconditioner matrix=Q1 iso Q2"
+  --tolerance 2.1e-3 --max-jacobians 2)
+valvefsi_test(NAME mpi/womersley-q1-iso-q2-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/womersley.prm
+  --set "Fluid/Jacobian operator=matrix-free"
+  --set "Geometry/Local refinement/Boundaries=inflow"
+  --set "Geometry/Local refinement/Boundary steps=1"
+  --a-set "Fluid/Preconditioner matrix=Jacobian"
+  --b-set "Fluid/Preconditioner matrix=Q1 iso Q2"
+  --output-dir ${OUT}/womersley-q1-iso-q2-np2 --b-np 2 --all 1e-6
   --floor 1e-3)
 valvefsi_test(NAME mpi/matrix-free-jacobian-np2 LABEL quick NP 2 COMMAND
   ${VALVEFSI_MPIEXEC} -np 2 $<TARGET_FILE:test_fluid_matrix_free_jacobian>)

@@ -25,11 +25,13 @@ valvefsi_test(NAME mpi/dfg-2d-1-block-np2 LABEL quick NP 2 COMMAND
   --set "Fluid/Linear solver/Preconditioner=block" --set Output/Format=none
   --output-dir ${OUT}/dfg-2d-1-block-np2 --b-np 2 --all 1e-7)
 # 3D, transient, Q2 (Womersley, reversing flow): the same functionals as the
-# default (monolithic AMG) to the solver tolerance, and with the velocity AMG.
+# default (monolithic AMG) to the solver tolerance, and with the velocity AMG
+# (both built from the Q2 Jacobian: the block preconditioner does not work
+# with the scene's Q1 iso Q2 matrix, doc/design.md).
 valvefsi_test(NAME solvers/womersley-block LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
   --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley-block
-  --set "Time/End time=0.25"
+  --set "Time/End time=0.25" --set "Fluid/Preconditioner matrix=Jacobian"
   --b-set "Fluid/Linear solver/Preconditioner=block"
   --b-set "Fluid/Linear solver/Block velocity preconditioner=amg"
   --all 1e-6 --floor 1e-3)

@@ -16,7 +16,6 @@ Writes doc/benchmarks/adaptive.md.
                                      adaptive; writes adaptive-artery.md
 """
 import concurrent.futures
-import math
 import os
 import re
 import sys
@@ -25,7 +24,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                 "..", "..", "tests", "tools"))
 import bench_common as bc  # noqa: E402
-from womersley import Womersley, horner  # noqa: E402
+from womersley import exact_periodic_state  # noqa: E402
 
 REF3 = {"cDmax": 2.950921575, "cLmax": 0.47795, "dp8": -0.1116}
 ADAPT = "Time/Adaptive time step=true"
@@ -73,11 +72,7 @@ def run_case(prm, case):
 
 def womersley_rows():
     prm = os.path.join(bc.ROOT, "prm", "womersley.prm")
-    w = Womersley(0.5, 1.0, 0.1, 2 * math.pi, 2.0, 8.0)
-    u, du = w.profile_polynomials()
-    s2 = "((x^2+y^2)/0.25)"
-    base = ["Fluid/Initial conditions/Velocity=0; 0; " + horner(u, s2),
-            "Fluid/Initial conditions/Velocity time derivative=0; 0; " + horner(du, s2)]
+    w, base = exact_periodic_state()
     cases = [("fixed", "dt %g" % dt, ["Time/Time step=%g" % dt]) for dt in (0.1, 0.05, 0.025)]
     cases += [("adaptive", "tol %s, first 0.02" % tol,
                ["Time/Time step=0.02", ADAPT, "Time/Error tolerance=" + tol])

@@ -31,9 +31,12 @@ from womersley import Womersley, horner  # noqa: E402
 
 PRM = os.path.join(bc.ROOT, "prm", "womersley.prm")
 L = "Fluid/Linear solver/"
-CONFIGS = {"auto, coarse levels ILU (previous default)": [L + "AMG coarse-level smoother=same"],
-           "auto (monolithic AMG)": [],
-           "block, velocity ILU": [L + "Preconditioner=block"]}
+# (on the Q2 Jacobian: the block preconditioner does not work with the
+# scene's Q1 iso Q2 preconditioner matrix)
+Q = "Fluid/Preconditioner matrix=Jacobian"
+CONFIGS = {"auto, coarse levels ILU (previous default)": [Q, L + "AMG coarse-level smoother=same"],
+           "auto (monolithic AMG)": [Q],
+           "block, velocity ILU": [Q, L + "Preconditioner=block"]}
 R, RHO, MU, T, P0, P1 = 0.5, 1.0, 0.1, 1.0, 2.0, 8.0
 PHASES = [("assembly", ["fluid assembly"]), ("preconditioner setup", ["fluid preconditioner setup"]),
           ("GMRES", ["fluid linear solve"])]

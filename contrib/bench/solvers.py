@@ -33,10 +33,13 @@ from womersley import Womersley, horner  # noqa: E402
 
 PRM = os.path.join(bc.ROOT, "prm")
 L = "Fluid/Linear solver/"
+# (every configuration on the Q_k Jacobian: the block preconditioner does not
+# work with prm/womersley.prm's Q1 iso Q2 preconditioner matrix)
+Q = "Fluid/Preconditioner matrix=Jacobian"
 CONFIGS = {
-    "auto (monolithic)": [],
-    "block, velocity ILU": [L + "Preconditioner=block"],
-    "block, velocity AMG": [L + "Preconditioner=block",
+    "auto (monolithic)": [Q],
+    "block, velocity ILU": [Q, L + "Preconditioner=block"],
+    "block, velocity AMG": [Q, L + "Preconditioner=block",
                             L + "Block velocity preconditioner=amg"],
 }
 # FEATFLOW reference (Schaefer & Turek 1996; REFERENCES.md)

@@ -4,7 +4,6 @@ the previous default in the same invocation, with the error against the
 analytic solution (tests/tools/womersley.py) and the phases of run.json.
 Writes doc/benchmarks/throughput.md. Options: --quick (refinement 1),
 --steps N (default 80, one period)."""
-import math
 import os
 import sys
 import time
@@ -13,23 +12,28 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                 "tests", "tools"))
 import bench_common as bc  # noqa: E402
-from womersley import Womersley, horner  # noqa: E402
+from womersley import exact_periodic_state  # noqa: E402
 
 PRM = os.path.join(bc.ROOT, "prm", "womersley.prm")
 F, L, N = "Fluid/", "Fluid/Linear solver/", "Fluid/Nonlinear solver/"
-R, RHO, MU, T, P0, P1 = 0.5, 1.0, 0.1, 1.0, 2.0, 8.0
 DT = 0.0125
-# (name, ranks, settings); the first row is the baseline
-ASSEMBLED = [F + "Jacobian operator=matrix", L + "Preconditioner=block"]
-MATRIX_FREE = [F + "Jacobian operator=matrix-free", L + "Preconditioner=block"]
+# (name, settings, rank counts); the first row is the baseline
+ASSEMBLED = [F + "Jacobian operator=matrix", F + "Preconditioner matrix=Jacobian",
+             L + "Preconditioner=block"]
+MATRIX_FREE = [F + "Jacobian operator=matrix-free", F + "Preconditioner matrix=Jacobian",
+               L + "Preconditioner=block"]
+ISO = [F + "Jacobian operator=matrix-free", F + "Preconditioner matrix=Q1 iso Q2",
+       L + "Preconditioner=amg"]
 SOLVERS = [
     ("assembled Jacobian, Jacobian update adaptive (the default), block",
      ASSEMBLED + [N + "Jacobian update=adaptive"], (1, 2)),
-    ("assembled Jacobian, Jacobian update lagged, block",
-     ASSEMBLED + [N + "Jacobian update=lagged"], (1, 2)),
-    ("matrix-free Jacobian (the scene's), block", MATRIX_FREE, (1, 2)),
-    ("matrix-free Jacobian, block, Newton relative tolerance 1e-6",
-     MATRIX_FREE + [N + "Relative tolerance=1e-6"], (1,)),
+    ("matrix-free Jacobian, block preconditioner of the Q2 Jacobian",
+     MATRIX_FREE, (1, 2)),
+    ("matrix-free Jacobian, AMG of the Q1 iso Q2 matrix (the scene's)", ISO, (1, 2)),
+    ("the same, AMG aggregation threshold 0.02", ISO + [L + "AMG aggregation threshold=0.02"],
+     (1,)),
+    ("the same (the scene's), Newton relative tolerance 1e-6",
+     ISO + [N + "Relative tolerance=1e-6"], (1,)),
 ]
 CONFIGS = [(name, np_, sets) for np_ in (1, 2) for name, sets, ranks in SOLVERS
            if np_ in ranks]
@@ -48,13 +52,9 @@ def main():
     steps = int(sys.argv[sys.argv.index("--steps") + 1]) if "--steps" in sys.argv else 80
     ref = 1 if quick else 2
     t0 = time.time()
-    w = Womersley(R, RHO, MU, 2 * math.pi / T, P0, P1)
-    u, du = w.profile_polynomials()
-    s2 = "((x^2+y^2)/%.17g)" % (R * R)
+    w, state = exact_periodic_state()
     base = ["Geometry/Global refinement=%d" % ref, "Time/Time step=%g" % DT,
-            "Time/End time=%.17g" % (steps * DT),
-            "Fluid/Initial conditions/Velocity=0; 0; " + horner(u, s2),
-            "Fluid/Initial conditions/Velocity time derivative=0; 0; " + horner(du, s2)]
+            "Time/End time=%.17g" % (steps * DT)] + state
     rows, first, walls = [], {}, {}
     for name, np_, extra in CONFIGS:
         slug = "".join(c for c in name if c.isalnum())[:40]
@@ -94,7 +94,27 @@ def main():
                     "Jacobians", "preconditioner setups"] + [p for p, _ in PHASES] +
                    ["wall [s]", "speed-up", "DoF x steps / (s core)", "peak MB per rank",
                     "KB / DoF (all ranks)", "error Q", "error w_c"], rows)
+    md += memory_over_time(base)
     bc.write_doc("throughput.md", md)
+
+
+def memory_over_time(base):
+    """Peak memory of the scene's solver after 100 and after 1,000 steps
+    at refinement 0 (target 4: flat over 1,000 steps)."""
+    rows = []
+    for steps in (100, 1000):
+        sets = [b for b in base if not b.startswith(("Geometry/Global refinement",
+                                                     "Time/End time"))]
+        sets += ["Geometry/Global refinement=0", "Time/End time=%.17g" % (steps * DT)]
+        info, _ = bc.run(PRM, sets, os.path.join(bc.WORK, "throughput-memory-%d" % steps))
+        rows.append([steps, info["dofs"]["total"], "%.1f" % info["wall_time"],
+                     "%.1f" % info["peak_memory_MB_total"]])
+        print(" | ".join(str(c) for c in rows[-1]), flush=True)
+    growth = float(rows[1][3]) / float(rows[0][3]) - 1
+    md = ("\n## Memory over time\n\nThe scene's settings at refinement 0, from the "
+          "exact periodic state: peak memory (the whole process) after 100 and after 1,000 "
+          "steps; growth %.1f %%.\n\n" % (100 * growth))
+    return md + bc.table(["steps", "DoFs", "wall [s]", "peak MB"], rows)
 
 
 if __name__ == "__main__":

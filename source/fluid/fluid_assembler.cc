@@ -16,17 +16,41 @@ namespace valvefsi
     const dealii::DoFHandler<dim>                       &dof_handler,
     const std::map<dealii::types::boundary_id,
                    const FluidBoundaryCondition<dim> *> &boundary_conditions,
-    const ExpressionConstants                           &constants)
+    const ExpressionConstants                           &constants,
+    const Discretization                                 discretization)
     : params(params)
     , mapping(mapping)
     , dof_handler(dof_handler)
     , boundary_conditions(boundary_conditions)
-    , fe_scalar(params.degree)
-    , cell_quadrature(params.quadrature_points > 0 ? params.quadrature_points :
-                                                     params.degree + 1)
-    , face_quadrature(params.quadrature_points > 0 ? params.quadrature_points :
-                                                     params.degree + 1)
+    , subcells(
+        discretization == Discretization::q1_on_subcells ? params.degree : 1)
   {
+    const unsigned int n_q = params.quadrature_points > 0 ?
+                               params.quadrature_points :
+                               params.degree + 1;
+    if (subcells == 1)
+      {
+        fe_scalar       = std::make_unique<dealii::FE_Q<dim>>(params.degree);
+        cell_quadrature = dealii::QGauss<dim>(n_q);
+        face_quadrature = dealii::QGauss<dim - 1>(n_q);
+      }
+    else
+      {
+        // Q1 on the k^dim sub-cells whose vertices are the nodes of Q_k:
+        // for k = 2 the nodes of FE_Q_iso_Q1(2) are those of FE_Q(2), in
+        // the same order, so the DoF handler's unknowns are its
+        // coefficients. Two Gauss points per sub-cell and direction, as for
+        // Q1.
+        Assert(params.degree == 2, dealii::ExcNotImplemented());
+        fe_scalar = std::make_unique<dealii::FE_Q_iso_Q1<dim>>(subcells);
+        cell_quadrature =
+          dealii::QIterated<dim>(dealii::QGauss<1>(2), subcells);
+        face_quadrature =
+          dealii::QIterated<dim - 1>(dealii::QGauss<1>(2), subcells);
+        Assert(fe_scalar->get_unit_support_points() ==
+                 dealii::FE_Q<dim>(params.degree).get_unit_support_points(),
+               dealii::ExcInternalError());
+      }
     body_force = std::make_unique<Expression<dim>>(
       params.body_force, dim, constants, "Fluid", "Body force");
     scaling = std::make_unique<Expression<dim>>(params.stabilization.scaling,
@@ -78,7 +102,7 @@ namespace valvefsi
       return force;
     ScratchData scratch(*this, fields, options);
     update_local_indices(*fields.state);
-    const unsigned int n_s = fe_scalar.n_dofs_per_cell();
+    const unsigned int n_s = fe_scalar->n_dofs_per_cell();
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
         if (!cell->is_locally_owned() ||
@@ -100,6 +124,46 @@ namespace valvefsi
             force[c] += scratch.Rv[c * n_s + a];
       }
     return force;
+  }
+
+
+
+  template <int dim>
+  std::vector<std::vector<unsigned int>>
+  FluidAssembler<dim>::coupled_dof_groups() const
+  {
+    const auto        &fe = dof_handler.get_fe();
+    const unsigned int n  = fe.n_dofs_per_cell();
+    if (subcells == 1)
+      {
+        std::vector<unsigned int> all(n);
+        for (unsigned int i = 0; i < n; ++i)
+          all[i] = i;
+        return {all};
+      }
+    // The DoFs whose node lies in the closed sub-cell, for each sub-cell.
+    const auto  &points = fe.get_unit_support_points();
+    unsigned int n_sub  = 1;
+    for (unsigned int d = 0; d < dim; ++d)
+      n_sub *= subcells;
+    std::vector<std::vector<unsigned int>> groups(n_sub);
+    const double                           h = 1.0 / subcells;
+    for (unsigned int g = 0; g < n_sub; ++g)
+      {
+        dealii::Point<dim> lower;
+        for (unsigned int d = 0, r = g; d < dim; ++d, r /= subcells)
+          lower[d] = (r % subcells) * h;
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            bool inside = true;
+            for (unsigned int d = 0; d < dim; ++d)
+              inside = inside && points[i][d] > lower[d] - 1e-12 &&
+                       points[i][d] < lower[d] + h + 1e-12;
+            if (inside)
+              groups[g].push_back(i);
+          }
+      }
+    return groups;
   }
 
 
@@ -236,21 +300,21 @@ namespace valvefsi
     const Options             &options)
     : mapping(options.mapping != nullptr ? *options.mapping : assembler.mapping)
     , fe_values(mapping,
-                assembler.fe_scalar,
+                *assembler.fe_scalar,
                 assembler.cell_quadrature,
                 dealii::update_values | dealii::update_gradients |
                   dealii::update_hessians | dealii::update_JxW_values |
                   dealii::update_quadrature_points |
                   dealii::update_inverse_jacobians)
     , fe_face_values(mapping,
-                     assembler.fe_scalar,
+                     *assembler.fe_scalar,
                      assembler.face_quadrature,
                      dealii::update_values | dealii::update_gradients |
                        dealii::update_JxW_values |
                        dealii::update_quadrature_points |
                        dealii::update_normal_vectors |
                        dealii::update_inverse_jacobians)
-    , local(assembler.fe_scalar.n_dofs_per_cell())
+    , local(assembler.fe_scalar->n_dofs_per_cell())
     , kernel_coefficients(
         vms_coefficients(assembler.params, options.cf, options.cm, options.dt))
     , kernel(kernel_coefficients)
@@ -260,7 +324,7 @@ namespace valvefsi
     , force_values(dim)
   {
     const auto            &fe  = assembler.dof_handler.get_fe();
-    const unsigned int     n_s = assembler.fe_scalar.n_dofs_per_cell();
+    const unsigned int     n_s = assembler.fe_scalar->n_dofs_per_cell();
     constexpr unsigned int n_c = dim + 1;
     for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
       {
@@ -271,7 +335,7 @@ namespace valvefsi
       {
         wall_values = std::make_unique<dealii::FEValues<dim>>(
           *assembler.reference_mapping,
-          assembler.fe_scalar,
+          *assembler.fe_scalar,
           assembler.cell_quadrature,
           dealii::update_values | dealii::update_gradients |
             dealii::update_JxW_values | dealii::update_quadrature_points);
@@ -441,7 +505,8 @@ namespace valvefsi
   namespace
   {
     /// G = (dxi/dx)^T (dxi/dx) for the parent element [-1,1]^dim, from
-    /// deal.II's inverse Jacobian of the map from [0,1]^dim.
+    /// deal.II's inverse Jacobian of the map from [0,1]^dim (Q1 iso Q_k:
+    /// of the cell, not of its sub-cells).
     template <int dim>
     inline Tensor<2, dim>
     element_metric(const dealii::DerivativeForm<1, dim, dim> &inverse_jacobian)
@@ -582,7 +647,7 @@ namespace valvefsi
       return;
     typename FluidCellTerms<dim>::Cell data;
     data.cell          = cell;
-    data.scalar_fe     = &fe_scalar;
+    data.scalar_fe     = fe_scalar.get();
     data.mapping       = &s.mapping;
     data.fe_values     = &s.fe_values;
     data.dof_indices   = &s.dofs;
@@ -593,7 +658,7 @@ namespace valvefsi
     data.cf            = options.cf;
     data.cm            = options.cm;
     data.time          = options.time;
-    data.n_s           = fe_scalar.n_dofs_per_cell();
+    data.n_s           = fe_scalar->n_dofs_per_cell();
     data.n_c           = VmsKernel<dim>::n_c;
     for (const auto *term : cell_terms)
       if (term->acts_on(cell))

@@ -290,8 +290,9 @@ namespace valvefsi
              "GMRES + " +
                LinearSolverParameters::name(linear_params.preconditioner));
     if (params.matrix_free)
-      d += " on the matrix-free Jacobian (the matrix only for the "
-           "preconditioner)";
+      d += std::string(" on the matrix-free Jacobian (the matrix") +
+           (params.q1_iso_preconditioner ? ", Q1 iso Q2," : "") +
+           " only for the preconditioner)";
     return d;
   }
 

@@ -107,6 +107,22 @@ namespace valvefsi
       "fixed mesh whose boundary terms do not enter the matrix: no wall, no "
       "immersed terms, no Nitsche conditions, no backflow stabilization, "
       "GMRES only.");
+    prm.declare_entry(
+      "Preconditioner matrix",
+      "Jacobian",
+      Selection("Jacobian|Q1 iso Q2"),
+      "The matrix the matrix-free Jacobian's preconditioner is built from: "
+      "'Jacobian', the assembled Jacobian of the Q_k-Q_k equations; 'Q1 iso "
+      "Q2', the Jacobian of the Q1-Q1 equations on the 2^dim sub-cells whose "
+      "vertices are the nodes of each Q2 cell (the same unknowns: Q1 on the "
+      "mesh refined once, with the Q2 cells' tau_M, tau_C and taubar), with "
+      "3^dim instead of up to 5^dim nodal couplings per row: half the "
+      "memory, a cheaper setup and, with the AMG, fewer GMRES iterations "
+      "than the Q2 Jacobian's AMG on large meshes (Womersley: from 89k DoFs; "
+      "at 12k the Q2 Jacobian's AMG is faster); the block preconditioner "
+      "does not work with it (doc/benchmarks/throughput.md, "
+      "iterations.md). Needs Jacobian operator = matrix-free and Degree = "
+      "2.");
     prm.declare_entry("Body force",
                       zero_expression(dim),
                       Anything(),
@@ -151,12 +167,13 @@ namespace valvefsi
   FluidParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Fluid");
-    density           = prm.get_double("Density");
-    viscosity         = prm.get_double("Viscosity");
-    degree            = prm.get_integer("Degree");
-    quadrature_points = prm.get_integer("Quadrature points");
-    matrix_free       = prm.get("Jacobian operator") == "matrix-free";
-    body_force        = prm.get("Body force");
+    density               = prm.get_double("Density");
+    viscosity             = prm.get_double("Viscosity");
+    degree                = prm.get_integer("Degree");
+    quadrature_points     = prm.get_integer("Quadrature points");
+    matrix_free           = prm.get("Jacobian operator") == "matrix-free";
+    q1_iso_preconditioner = prm.get("Preconditioner matrix") == "Q1 iso Q2";
+    body_force            = prm.get("Body force");
     prm.enter_subsection("Initial conditions");
     initial_velocity      = prm.get("Velocity");
     initial_pressure      = prm.get("Pressure");
@@ -171,5 +188,15 @@ namespace valvefsi
     prm.leave_subsection();
     check_input(density > 0, "Fluid", "Density", "must be positive.");
     check_input(viscosity > 0, "Fluid", "Viscosity", "must be positive.");
+    check_input(!q1_iso_preconditioner || matrix_free,
+                "Fluid",
+                "Preconditioner matrix",
+                "'Q1 iso Q2' needs Fluid/Jacobian operator = matrix-free (the "
+                "assembled Jacobian is GMRES's operator and its "
+                "preconditioner's matrix).");
+    check_input(!q1_iso_preconditioner || degree == 2,
+                "Fluid",
+                "Preconditioner matrix",
+                "'Q1 iso Q2' needs Fluid/Degree = 2.");
   }
 } // namespace valvefsi

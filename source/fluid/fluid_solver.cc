@@ -54,11 +54,19 @@ namespace valvefsi
     if (has_pin)
       pinned_dof = find_pressure_pin();
     make_zero_constraints();
-    setup_system();
-
     fluid_assembler = std::make_unique<FluidAssembler<dim>>(
       params, *geometry.step, dofs, const_bcs, context.constants);
     fluid_assembler->set_wall(wall, geometry.reference);
+    if (params.q1_iso_preconditioner)
+      preconditioner_assembler = std::make_unique<FluidAssembler<dim>>(
+        params,
+        *geometry.step,
+        dofs,
+        const_bcs,
+        context.constants,
+        FluidAssembler<dim>::Discretization::q1_on_subcells);
+    setup_system();
+
     constraints_time = -1e300;
 
     if (geometry.kinematics != nullptr)
@@ -296,8 +304,19 @@ namespace valvefsi
     const MPI_Comm comm = context.mpi_communicator;
     solver.invalidate(); // before the matrix it was built from changes
     jacobian_key.valid = false;
-    reinit_distributed_matrix(
-      jacobian, dofs, zero_constraints, false, owned, relevant, comm);
+    // (Q1 iso Q2: the matrix is the preconditioner's, on the sub-cells'
+    // pattern)
+    const auto groups = preconditioner_assembler != nullptr ?
+                          preconditioner_assembler->coupled_dof_groups() :
+                          std::vector<std::vector<unsigned int>>();
+    reinit_distributed_matrix(jacobian,
+                              dofs,
+                              zero_constraints,
+                              false,
+                              owned,
+                              relevant,
+                              comm,
+                              groups.empty() ? nullptr : &groups);
     reinit_owned_vectors({&iterate,
                           &old_solution,
                           &old_rate,
@@ -766,7 +785,11 @@ namespace valvefsi
     typename FluidAssembler<dim>::Options options;
     fields.state   = &state_ghosted;
     options.matrix = matrix;
-    if (matrix_free_jacobian != nullptr && with_matrix)
+    // (the preconditioner's own assembly leaves the linearization of the
+    // Newton residual as it is)
+    const bool preconditioner_only =
+      matrix && preconditioner_assembler != nullptr;
+    if (matrix_free_jacobian != nullptr && with_matrix && !preconditioner_only)
       options.linearization = &linearization;
     update_flow_rates(step, with_matrix);
     if (step != nullptr && geometry.kinematics != nullptr)
@@ -795,11 +818,12 @@ namespace valvefsi
     for (auto &b : bcs)
       if (b.second->has_face_terms())
         b.second->set_time(options.time);
-    fluid_assembler->assemble(fields,
-                              options,
-                              zero_constraints,
-                              options.matrix ? &jacobian : nullptr,
-                              residual);
+    (preconditioner_only ? *preconditioner_assembler : *fluid_assembler)
+      .assemble(fields,
+                options,
+                zero_constraints,
+                options.matrix ? &jacobian : nullptr,
+                residual);
     if (options.matrix)
       {
         jacobian_key = step != nullptr ? jacobian_key_of(*step) : JacobianKey();

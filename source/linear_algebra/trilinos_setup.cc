@@ -14,12 +14,13 @@ namespace valvefsi
   template <int dim>
   dealii::DynamicSparsityPattern
   make_distributed_sparsity_pattern(
-    const dealii::DoFHandler<dim>           &dof_handler,
-    const dealii::AffineConstraints<double> &constraints,
-    const bool                               keep_constrained_dofs,
-    const dealii::IndexSet                  &owned,
-    const dealii::IndexSet                  &relevant,
-    const MPI_Comm                           comm)
+    const dealii::DoFHandler<dim>                &dof_handler,
+    const dealii::AffineConstraints<double>      &constraints,
+    const bool                                    keep_constrained_dofs,
+    const dealii::IndexSet                       &owned,
+    const dealii::IndexSet                       &relevant,
+    const MPI_Comm                                comm,
+    const std::vector<std::vector<unsigned int>> *groups)
   {
     Assert(owned.n_elements() == dof_handler.locally_owned_dofs().n_elements(),
            dealii::ExcMessage("The owned index set must be the locally owned "
@@ -27,10 +28,30 @@ namespace valvefsi
     // Rows of the locally relevant DoFs: the locally owned cells couple
     // owned DoFs with ghost DoFs, whose rows the owners need.
     dealii::DynamicSparsityPattern dsp(relevant);
-    dealii::DoFTools::make_sparsity_pattern(dof_handler,
-                                            dsp,
-                                            constraints,
-                                            keep_constrained_dofs);
+    if (groups == nullptr)
+      dealii::DoFTools::make_sparsity_pattern(dof_handler,
+                                              dsp,
+                                              constraints,
+                                              keep_constrained_dofs);
+    else
+      {
+        std::vector<dealii::types::global_dof_index> cell_dofs(
+          dof_handler.get_fe().n_dofs_per_cell());
+        std::vector<dealii::types::global_dof_index> group_dofs;
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              cell->get_dof_indices(cell_dofs);
+              for (const auto &group : *groups)
+                {
+                  group_dofs.resize(group.size());
+                  for (unsigned int i = 0; i < group.size(); ++i)
+                    group_dofs[i] = cell_dofs[group[i]];
+                  constraints.add_entries_local_to_global(
+                    group_dofs, dsp, keep_constrained_dofs);
+                }
+            }
+      }
     dealii::SparsityTools::distribute_sparsity_pattern(dsp,
                                                        owned,
                                                        comm,
@@ -43,17 +64,23 @@ namespace valvefsi
   template <int dim>
   void
   reinit_distributed_matrix(
-    dealii::TrilinosWrappers::SparseMatrix  &matrix,
-    const dealii::DoFHandler<dim>           &dof_handler,
-    const dealii::AffineConstraints<double> &constraints,
-    const bool                               keep_constrained_dofs,
-    const dealii::IndexSet                  &owned,
-    const dealii::IndexSet                  &relevant,
-    const MPI_Comm                           comm)
+    dealii::TrilinosWrappers::SparseMatrix       &matrix,
+    const dealii::DoFHandler<dim>                &dof_handler,
+    const dealii::AffineConstraints<double>      &constraints,
+    const bool                                    keep_constrained_dofs,
+    const dealii::IndexSet                       &owned,
+    const dealii::IndexSet                       &relevant,
+    const MPI_Comm                                comm,
+    const std::vector<std::vector<unsigned int>> *groups)
   {
     const dealii::DynamicSparsityPattern dsp =
-      make_distributed_sparsity_pattern(
-        dof_handler, constraints, keep_constrained_dofs, owned, relevant, comm);
+      make_distributed_sparsity_pattern(dof_handler,
+                                        constraints,
+                                        keep_constrained_dofs,
+                                        owned,
+                                        relevant,
+                                        comm,
+                                        groups);
     matrix.reinit(owned, owned, dsp, comm);
   }
 
@@ -91,7 +118,8 @@ namespace valvefsi
          const bool,                                                         \
          const dealii::IndexSet &,                                           \
          const dealii::IndexSet &,                                           \
-         const MPI_Comm);                                                    \
+         const MPI_Comm,                                                     \
+         const std::vector<std::vector<unsigned int>> *);                    \
   template void reinit_distributed_matrix<dim>(                              \
     dealii::TrilinosWrappers::SparseMatrix &,                                \
     const dealii::DoFHandler<dim> &,                                         \
@@ -99,7 +127,8 @@ namespace valvefsi
     const bool,                                                              \
     const dealii::IndexSet &,                                                \
     const dealii::IndexSet &,                                                \
-    const MPI_Comm);
+    const MPI_Comm,                                                          \
+    const std::vector<std::vector<unsigned int>> *);
 
   VALVEFSI_INSTANTIATE(2)
   VALVEFSI_INSTANTIATE(3)

@@ -98,6 +98,17 @@ def horner(coefficients, var):
     return text
 
 
+def exact_periodic_state(radius=0.5, density=1.0, viscosity=0.1, period=1.0,
+                         P0=2.0, P1=8.0):
+    """The Womersley solution of prm/womersley.prm (its defaults) and the
+    --set entries that start a run from its state at t = 0."""
+    w = Womersley(radius, density, viscosity, 2 * math.pi / period, P0, P1)
+    u, du = w.profile_polynomials()
+    s2 = "((x^2+y^2)/%.17g)" % (radius ** 2)
+    return w, ["Fluid/Initial conditions/Velocity=0; 0; " + horner(u, s2),
+               "Fluid/Initial conditions/Velocity time derivative=0; 0; " + horner(du, s2)]
+
+
 def main():
     p = scene_arguments(__doc__)
     p.add_argument("--radius", type=float, default=0.5)
@@ -119,23 +130,18 @@ def main():
     p.add_argument("--print-initial-condition", action="store_true")
     a = p.parse_args()
 
-    w = Womersley(a.radius, a.density, a.viscosity, 2 * math.pi / a.period,
-                  a.P0, a.P1)
-    u, du = w.profile_polynomials()
-    s2 = "((x^2+y^2)/%.17g)" % (a.radius ** 2)
-    velocity = "0; 0; " + horner(u, s2)
-    rate = "0; 0; " + horner(du, s2)
+    w, state = exact_periodic_state(a.radius, a.density, a.viscosity, a.period,
+                                    a.P0, a.P1)
     if a.print_initial_condition:
         print("alpha = %.4f" % w.alpha)
-        print("set Velocity = " + velocity)
-        print("set Velocity time derivative = " + rate)
+        for entry in state:
+            name, value = entry.split("=", 1)
+            print("set %s = %s" % (name.split("/")[-1], value))
         return
     print("Womersley number alpha = %.4f, Q0 = %.6g" % (w.alpha, w.flow_rate(0)))
     sets = ["Scene/Constants=R=%.17g, L=2, rho=%.17g, mu=%.17g, T=%.17g, "
             "P0=%.17g, P1=%.17g" % (a.radius, a.density, a.viscosity,
-                                    a.period, a.P0, a.P1),
-            "Fluid/Initial conditions/Velocity=" + velocity,
-            "Fluid/Initial conditions/Velocity time derivative=" + rate] + a.set
+                                    a.period, a.P0, a.P1)] + state + a.set
     levels = a.refinements if a.refinements else [None]
     ok, history = True, []
     for i, level in enumerate(levels):

@@ -4,6 +4,7 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_q_iso_q1.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -127,13 +128,36 @@ namespace valvefsi
       const bool                                               with_derivative,
       std::map<const FluidBoundaryCondition<dim> *, FlowRate> &result) const;
 
+    /// What the assembler integrates on the DoF handler's unknowns.
+    enum class Discretization
+    {
+      /// the equal-order Q_k-Q_k element of the DoF handler
+      native,
+      /// Q1 iso Q_k (k = 2): the Q1-Q1 equations on the 2^dim sub-cells
+      /// whose vertices are the nodes of the Q2 cell, with the Q2 cell's
+      /// stabilization (tau_M, tau_C, taubar from its metric G and C_I):
+      /// the same unknowns, a matrix of 3^dim instead of up to 5^dim nodal
+      /// couplings per row (the preconditioner of Fluid/Preconditioner
+      /// matrix); two Gauss points per sub-cell and direction
+      q1_on_subcells
+    };
+
     FluidAssembler(
       const FluidParameters                               &params,
       const dealii::Mapping<dim>                          &mapping,
       const dealii::DoFHandler<dim>                       &dof_handler,
       const std::map<dealii::types::boundary_id,
                      const FluidBoundaryCondition<dim> *> &boundary_conditions,
-      const ExpressionConstants                           &constants);
+      const ExpressionConstants                           &constants,
+      const Discretization discretization = Discretization::native);
+
+    /**
+     * The groups of a cell's local DoFs that the matrix couples: one group
+     * of all DoFs for the native element, one per sub-cell for
+     * q1_on_subcells (for make_distributed_sparsity_pattern()).
+     */
+    std::vector<std::vector<unsigned int>>
+    coupled_dof_groups() const;
 
     /**
      * Assemble into @p residual (and @p matrix unless nullptr) with
@@ -259,12 +283,14 @@ namespace valvefsi
     std::map<dealii::types::boundary_id, const FluidBoundaryCondition<dim> *>
       boundary_conditions;
 
-    dealii::FE_Q<dim>                        fe_scalar;
-    dealii::QGauss<dim>                      cell_quadrature;
-    dealii::QGauss<dim - 1>                  face_quadrature;
-    std::unique_ptr<Expression<dim>>         body_force;
-    std::unique_ptr<Expression<dim>>         scaling;
-    const ConformingWall<dim>               *wall              = nullptr;
+    /// 1, or k for Q1 on the k^dim sub-cells
+    const unsigned int                                subcells;
+    std::unique_ptr<const dealii::FiniteElement<dim>> fe_scalar;
+    dealii::Quadrature<dim>                           cell_quadrature;
+    dealii::Quadrature<dim - 1>                       face_quadrature;
+    std::unique_ptr<Expression<dim>>                  body_force;
+    std::unique_ptr<Expression<dim>>                  scaling;
+    const ConformingWall<dim>                        *wall     = nullptr;
     const dealii::Mapping<dim>              *reference_mapping = nullptr;
     std::vector<const FluidCellTerms<dim> *> cell_terms;
   };

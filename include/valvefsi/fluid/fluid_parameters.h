@@ -23,7 +23,9 @@ namespace valvefsi
     unsigned int degree            = 1;
     unsigned int quadrature_points = 0; ///< 0: degree + 1
     /// Jacobian operator = matrix-free (MatrixFreeJacobian in GMRES)
-    bool        matrix_free = false;
+    bool matrix_free = false;
+    /// Preconditioner matrix = Q1 iso Q2 (with matrix_free and degree 2)
+    bool        q1_iso_preconditioner = false;
     std::string body_force; ///< per unit mass
 
     std::string initial_velocity;

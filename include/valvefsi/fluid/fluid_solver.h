@@ -345,6 +345,9 @@ namespace valvefsi
     dealii::AffineConstraints<double> nonzero_constraints;
 
     std::unique_ptr<FluidAssembler<dim>> fluid_assembler;
+    /// Preconditioner matrix = Q1 iso Q2: assembles the matrix the
+    /// matrix-free Jacobian's preconditioner is built from
+    std::unique_ptr<FluidAssembler<dim>> preconditioner_assembler;
     // The matrix must outlive the preconditioners built from it (ML's
     // Ifpack smoothers keep pointers into it): declared first, destroyed
     // last.

@@ -14,6 +14,7 @@
 
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace valvefsi
 {
@@ -28,17 +29,20 @@ namespace valvefsi
    * TrilinosWrappers::SparseMatrix::reinit().
    *
    * @p owned and @p relevant are the locally owned and the locally relevant
-   * DoFs of @p dof_handler (after any renumbering).
+   * DoFs of @p dof_handler (after any renumbering). With @p groups, a cell
+   * couples only the local DoFs within each group (lists of local DoF
+   * indices, e.g. the sub-cells of Q1 iso Q2); without, all of its DoFs.
    */
   template <int dim>
   dealii::DynamicSparsityPattern
   make_distributed_sparsity_pattern(
-    const dealii::DoFHandler<dim>           &dof_handler,
-    const dealii::AffineConstraints<double> &constraints,
-    const bool                               keep_constrained_dofs,
-    const dealii::IndexSet                  &owned,
-    const dealii::IndexSet                  &relevant,
-    const MPI_Comm                           comm);
+    const dealii::DoFHandler<dim>                &dof_handler,
+    const dealii::AffineConstraints<double>      &constraints,
+    const bool                                    keep_constrained_dofs,
+    const dealii::IndexSet                       &owned,
+    const dealii::IndexSet                       &relevant,
+    const MPI_Comm                                comm,
+    const std::vector<std::vector<unsigned int>> *groups = nullptr);
 
   /**
    * Build the ML preconditioner @p amg of @p matrix with the settings
@@ -63,13 +67,14 @@ namespace valvefsi
   template <int dim>
   void
   reinit_distributed_matrix(
-    dealii::TrilinosWrappers::SparseMatrix  &matrix,
-    const dealii::DoFHandler<dim>           &dof_handler,
-    const dealii::AffineConstraints<double> &constraints,
-    const bool                               keep_constrained_dofs,
-    const dealii::IndexSet                  &owned,
-    const dealii::IndexSet                  &relevant,
-    const MPI_Comm                           comm);
+    dealii::TrilinosWrappers::SparseMatrix       &matrix,
+    const dealii::DoFHandler<dim>                &dof_handler,
+    const dealii::AffineConstraints<double>      &constraints,
+    const bool                                    keep_constrained_dofs,
+    const dealii::IndexSet                       &owned,
+    const dealii::IndexSet                       &relevant,
+    const MPI_Comm                                comm,
+    const std::vector<std::vector<unsigned int>> *groups = nullptr);
 
   /**
    * Reinitialize each of @p vectors as a non-ghosted vector of the
