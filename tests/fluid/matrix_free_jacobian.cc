@@ -17,12 +17,11 @@
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
-#include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <valvefsi/fluid/fluid_assembler.h>
 #include <valvefsi/fluid/matrix_free_jacobian.h>
+#include <valvefsi/linear_algebra/trilinos_setup.h>
 
 #include <iostream>
 #include <random>
@@ -77,14 +76,9 @@ matrix_free_error(const unsigned int degree, const bool steady)
                                            ComponentMask(velocity_mask));
   constraints.close();
 
-  DynamicSparsityPattern dsp(relevant);
-  DoFTools::make_sparsity_pattern(dofs, dsp, constraints, false);
-  SparsityTools::distribute_sparsity_pattern(dsp,
-                                             owned,
-                                             MPI_COMM_WORLD,
-                                             relevant);
   TrilinosWrappers::SparseMatrix J;
-  J.reinit(owned, owned, dsp, MPI_COMM_WORLD);
+  reinit_distributed_matrix(
+    J, dofs, constraints, false, owned, relevant, MPI_COMM_WORLD);
 
   const auto random_vector = [&](const unsigned int seed, const double scale) {
     TrilinosWrappers::MPI::Vector v(owned, MPI_COMM_WORLD);
