@@ -12,6 +12,13 @@ valvefsi_test(NAME ale/gcl-2d-q1 LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
   --prm ${TPRM}/gcl-2d.prm --output-dir ${OUT}/gcl-2d-q1 --set Fluid/Degree=1
   --check "L2_u_error:0:1e-12:abs:max" --check "L2_p_error:0:1e-12:abs:max")
+# The same with the matrix-free residual and Jacobian (MatrixFreeVms), whose
+# geometry follows the mesh: the discrete GCL holds to round-off as well.
+valvefsi_test(NAME ale/gcl-2d-matrix-free LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${TPRM}/gcl-2d.prm --output-dir ${OUT}/gcl-2d-matrix-free
+  --set "Fluid/Jacobian operator=matrix-free"
+  --check "L2_u_error:0:1e-12:abs:max" --check "L2_p_error:0:1e-12:abs:max")
 # Uniform flow with gravity (tests/prm/gcl-hydrostatic-2d.prm), np = 2.
 valvefsi_test(NAME ale/gcl-2d-hydrostatic LABEL quick NP 2 COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
@@ -32,6 +39,15 @@ valvefsi_test(NAME ale/kovasznay-moving-q2 LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/convergence.py --exe ${EXE}
   --prm ${TPRM}/kovasznay-moving-2d.prm --set Fluid/Degree=2
   --output-dir ${OUT}/kovasznay-moving-q2
+  --vary "Geometry/Global refinement" --values 3 4 5
+  --order L2_u_error:2.8 --order H1_u_error:1.8 --order L2_p_error:1.8)
+# Q2 with the matrix-free residual and Jacobian on the moving mesh: the
+# same orders.
+valvefsi_test(NAME ale/kovasznay-moving-q2-matrix-free LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/convergence.py --exe ${EXE}
+  --prm ${TPRM}/kovasznay-moving-2d.prm --set Fluid/Degree=2
+  --set "Fluid/Jacobian operator=matrix-free"
+  --output-dir ${OUT}/kovasznay-moving-q2-matrix-free
   --vary "Geometry/Global refinement" --values 3 4 5
   --order L2_u_error:2.8 --order H1_u_error:1.8 --order L2_p_error:1.8)
 # Rotation flow on an affinely moving mesh: no spatial error, temporal
@@ -122,6 +138,22 @@ valvefsi_test(NAME mpi/pipe-wall-motion-np2 LABEL quick NP 2 COMMAND
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${TPRM}/pipe-wall-motion.prm
   --set "Time/End time=0.25"
   --output-dir ${OUT}/pipe-wall-motion-np2 --b-np 2 --all 1e-6 --floor 1e-3)
+# The matrix-free residual and Jacobian on the pulsing pipe (the elastic
+# mesh motion moves every cell in every step): the same mass balance, and on
+# 2 ranks with the Q1 iso Q2 preconditioner the functionals of the assembled
+# Jacobian on 1 rank to the solver tolerance.
+valvefsi_test(NAME mesh/pipe-wall-motion-matrix-free LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/mass_balance.py --exe ${EXE}
+  --prm ${TPRM}/pipe-wall-motion.prm --output-dir ${OUT}/pipe-wall-motion-mf
+  --set "Fluid/Jacobian operator=matrix-free"
+  --flow "Q(inflow)" --flow "Q(outflow)" --tolerance 1e-6 --fd-tolerance 0.1)
+valvefsi_test(NAME mpi/pipe-wall-motion-matrix-free-np2 LABEL quick NP 2 COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${TPRM}/pipe-wall-motion.prm
+  --set "Time/End time=0.25"
+  --b-set "Fluid/Jacobian operator=matrix-free"
+  --b-set "Fluid/Preconditioner matrix=Q1 iso Q2"
+  --output-dir ${OUT}/pipe-wall-motion-mf-np2 --b-np 2 --all 1e-6 --floor 1e-3)
 # A motion that would invert cells stops the run before it does, with the
 # reason in run.json and the last good state written.
 valvefsi_test(NAME mesh/inversion-stop LABEL quick COMMAND
@@ -314,7 +346,9 @@ valvefsi_test(NAME mpi/womersley-matrix-free-np2 LABEL quick NP 2 COMMAND
 # mesh): the same accuracy; and with hanging nodes (the cells at the inflow
 # refined once) on 2 ranks, the functionals of the Q2 Jacobian's
 # preconditioner on 1 rank to 1e-6 (GMRES tolerance: the preconditioner
-# changes the iterations, not the equations).
+# changes the iterations, not the equations), with Newton to the default
+# 1e-8 of the predictor's residual (the scene's 1e-5 leaves the two runs
+# 2e-7 apart).
 valvefsi_test(NAME womersley/q1-iso-q2 LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/womersley.py --exe ${EXE}
   --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley-q1-iso-q2
@@ -327,6 +361,7 @@ valvefsi_test(NAME mpi/womersley-q1-iso-q2-np2 LABEL quick NP 2 COMMAND
   --set "Fluid/Jacobian operator=matrix-free"
   --set "Geometry/Local refinement/Boundaries=inflow"
   --set "Geometry/Local refinement/Boundary steps=1"
+  --set "Fluid/Nonlinear solver/Relative tolerance=1e-8"
   --a-set "Fluid/Preconditioner matrix=Jacobian"
   --b-set "Fluid/Preconditioner matrix=Q1 iso Q2"
   --output-dir ${OUT}/womersley-q1-iso-q2-np2 --b-np 2 --all 1e-6

@@ -27,11 +27,15 @@ valvefsi_test(NAME mpi/dfg-2d-1-block-np2 LABEL quick NP 2 COMMAND
 # 3D, transient, Q2 (Womersley, reversing flow): the same functionals as the
 # default (monolithic AMG) to the solver tolerance, and with the velocity AMG
 # (both built from the Q2 Jacobian: the block preconditioner does not work
-# with the scene's Q1 iso Q2 matrix, doc/design.md).
+# with the scene's Q1 iso Q2 matrix, doc/design.md). Newton to 1e-10 of the
+# predictor's residual in both runs (measured: 6e-12 on the near-zero
+# transverse velocities, 8e-11 on w; with the default 1e-8 the two stop
+# 3e-9 apart, at the bound).
 valvefsi_test(NAME solvers/womersley-block LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
   --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley-block
   --set "Time/End time=0.25" --set "Fluid/Preconditioner matrix=Jacobian"
+  --set "Fluid/Nonlinear solver/Relative tolerance=1e-10"
   --b-set "Fluid/Linear solver/Preconditioner=block"
   --b-set "Fluid/Linear solver/Block velocity preconditioner=amg"
   --all 1e-6 --floor 1e-3)

@@ -19,7 +19,11 @@ DT = 0.0125
 SOLVERS = [
     ("AMG of the assembled Q2 Jacobian (before)",
      ["Fluid/Preconditioner matrix=Jacobian",
-      "Fluid/Linear solver/AMG aggregation threshold=0.05"]),
+      "Fluid/Linear solver/AMG aggregation threshold=0.05",
+      "Fluid/Linear solver/AMG coarse-level smoother=symmetric Gauss-Seidel",
+      "Fluid/Nonlinear solver/Relative tolerance=1e-8"]),
+    ("AMG of the Q1 iso Q2 matrix, Newton relative tolerance 1e-8",
+     ["Fluid/Nonlinear solver/Relative tolerance=1e-8"]),
     ("AMG of the Q1 iso Q2 matrix (the scene's)", []),
 ]
 
@@ -42,7 +46,8 @@ def main():
             growth = "%.2f" % (g / per_newton[k]) if k in per_newton else ""
             per_newton[k] = g
             rows.append([name, ref, info["dofs"]["total"], info["steps"], n, "%.1f" % g,
-                         growth, "%.1f" % info["wall_time"],
+                         growth, "%.1f" % (info["linear_iterations"] / info["steps"]),
+                         "%.1f" % info["wall_time"],
                          "%.1f" % info["peak_memory_MB_total"], "%.4e" % eq])
             print(" | ".join(str(c) for c in rows[-1]), flush=True)
     md = "# GMRES iterations per Newton step: Womersley 3D Q2 over refinements\n\n"
@@ -50,10 +55,15 @@ def main():
            "`prm/womersley.prm` (matrix-free Jacobian, monolithic AMG, 1 rank), %d steps "
            "of %g from the exact periodic state; one run per row. Growth: GMRES per Newton "
            "against the refinement below with the same solver (target 2: < 1.5 per "
-           "refinement and <= 30 at the finest). Error: max |Q - Q_exact| / max |Q_exact|."
+           "refinement and <= 30 at the finest). The scene's looser Newton tolerance "
+           "(1e-5) leaves out the last, cheapest Newton iteration where the first two "
+           "suffice, which raises the average per Newton iteration: the second row of "
+           "each refinement has the same solver with Newton to 1e-8. "
+           "Error: max |Q - Q_exact| / max |Q_exact|."
            "\n\n" % (time.strftime("%Y-%m-%d"), bc.machine(), time.time() - t0, steps, DT))
     md += bc.table(["preconditioner", "refinement", "DoFs", "steps", "Newton",
-                    "GMRES / Newton", "growth", "wall [s]", "peak MB", "error Q"], rows)
+                    "GMRES / Newton", "growth", "GMRES / step", "wall [s]", "peak MB",
+                    "error Q"], rows)
     bc.write_doc("iterations.md", md)
 
 

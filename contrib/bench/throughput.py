@@ -17,11 +17,15 @@ from womersley import exact_periodic_state  # noqa: E402
 PRM = os.path.join(bc.ROOT, "prm", "womersley.prm")
 F, L, N = "Fluid/", "Fluid/Linear solver/", "Fluid/Nonlinear solver/"
 DT = 0.0125
-# (name, settings, rank counts); the first row is the baseline
+# (name, settings, rank counts); the first row is the baseline. The solver
+# defaults that prm/womersley.prm changes, for the rows before the scene's.
+DEFAULTS = [L + "AMG aggregation threshold=0.05",
+            L + "AMG coarse-level smoother=symmetric Gauss-Seidel",
+            N + "Relative tolerance=1e-8"]
 ASSEMBLED = [F + "Jacobian operator=matrix", F + "Preconditioner matrix=Jacobian",
-             L + "Preconditioner=block"]
+             L + "Preconditioner=block"] + DEFAULTS
 MATRIX_FREE = [F + "Jacobian operator=matrix-free", F + "Preconditioner matrix=Jacobian",
-               L + "Preconditioner=block"]
+               L + "Preconditioner=block"] + DEFAULTS
 ISO = [F + "Jacobian operator=matrix-free", F + "Preconditioner matrix=Q1 iso Q2",
        L + "Preconditioner=amg"]
 SOLVERS = [
@@ -29,17 +33,18 @@ SOLVERS = [
      ASSEMBLED + [N + "Jacobian update=adaptive"], (1, 2)),
     ("matrix-free Jacobian, block preconditioner of the Q2 Jacobian",
      MATRIX_FREE, (1, 2)),
-    ("matrix-free Jacobian, AMG of the Q1 iso Q2 matrix (the scene's)", ISO, (1, 2)),
-    ("the same, AMG aggregation threshold 0.02", ISO + [L + "AMG aggregation threshold=0.02"],
-     (1,)),
-    ("the same (the scene's), Newton relative tolerance 1e-6",
-     ISO + [N + "Relative tolerance=1e-6"], (1,)),
+    ("matrix-free Jacobian, AMG of the Q1 iso Q2 matrix, solver defaults", ISO + DEFAULTS,
+     (1, 2)),
+    ("the same, AMG aggregation threshold 0.02, coarse levels Gauss-Seidel",
+     ISO + DEFAULTS[2:], (1,)),
+    ("the same, Newton relative tolerance 1e-5 (the scene's)", ISO, (1, 2)),
 ]
 CONFIGS = [(name, np_, sets) for np_ in (1, 2) for name, sets, ranks in SOLVERS
            if np_ in ranks]
 NOTE = ("Jacobian [s]: the matrix assemblies (matrix-free rows: only the one the "
         "preconditioner was built from); residual [s]: the residual evaluations "
-        "(matrix-free: each also stores the linearization the operator applies). "
+        "(matrix-free rows: the cell terms by sum factorization, which also store the "
+        "linearization the operator applies). "
         "Speed-up from 2 ranks, T_1 / T_2 of the same solver: ")
 PHASES = [("Jacobian [s]", ["fluid: assemble Jacobian"]),
           ("residual [s]", ["fluid: assemble residual"]),

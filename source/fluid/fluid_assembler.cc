@@ -2,6 +2,7 @@
 #include <deal.II/fe/fe_values_extractors.h>
 
 #include <valvefsi/fluid/fluid_assembler.h>
+#include <valvefsi/fluid/matrix_free_vms.h>
 #include <valvefsi/fluid/stabilization.h>
 #include <valvefsi/fluid/vms_kernel.h>
 
@@ -405,17 +406,11 @@ namespace valvefsi
     if (scratch.has_scaling)
       scaling->function().set_time(options.time);
     update_local_indices(*fields.state);
-    VmsLinearization<dim> *lin = options.linearization;
-    const unsigned int     n_q = cell_quadrature.size();
-    if (lin != nullptr)
-      {
-        lin->coefficients = scratch.kernel_coefficients;
-        lin->n_q          = n_q;
-        const auto n      = dof_handler.get_triangulation().n_active_cells();
-        lin->values.resize(n * n_q);
-        lin->fluxes.resize(n * n_q);
-        lin->fluid_cell.assign(n, false);
-      }
+    MatrixFreeVms<dim> *const mf = options.matrix_free;
+    Assert(mf == nullptr || (!with_matrix && wall == nullptr &&
+                             cell_terms.empty() && options.mapping == nullptr &&
+                             options.cell_filter == nullptr && subcells == 1),
+           dealii::ExcInternalError());
 
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
@@ -423,6 +418,8 @@ namespace valvefsi
           continue;
         if (options.cell_filter != nullptr &&
             !(*options.cell_filter)[cell->active_cell_index()])
+          continue;
+        if (mf != nullptr && !cell->at_boundary())
           continue;
         const bool wall_cell =
           wall != nullptr && wall->is_wall_cell(cell->material_id());
@@ -433,7 +430,7 @@ namespace valvefsi
         std::fill(scratch.Rv.begin(), scratch.Rv.end(), 0.0);
         if (wall_cell)
           assemble_wall_cell(cell, options, with_matrix, scratch);
-        else
+        else if (mf == nullptr)
           {
             scratch.fe_values.reinit(
               static_cast<typename dealii::Triangulation<dim>::cell_iterator>(
@@ -441,13 +438,7 @@ namespace valvefsi
             scratch.cell_scaling = 1;
             for (const auto *term : cell_terms)
               scratch.cell_scaling *= term->tau_m_scaling(cell);
-            const auto c = cell->active_cell_index();
-            if (lin != nullptr)
-              lin->fluid_cell[c] = true;
-            assemble_vms_cell(with_matrix,
-                              scratch,
-                              lin != nullptr ? &lin->values[c * n_q] : nullptr,
-                              lin != nullptr ? &lin->fluxes[c * n_q] : nullptr);
+            assemble_vms_cell(with_matrix, scratch);
             add_extra_cell_terms(cell, options, with_matrix, scratch);
           }
         blocks_to_local(with_matrix, scratch);
@@ -467,6 +458,21 @@ namespace valvefsi
     if (with_matrix)
       matrix->compress(dealii::VectorOperation::add);
     residual.compress(dealii::VectorOperation::add);
+
+    if (mf != nullptr)
+      {
+        typename MatrixFreeVms<dim>::Fields mf_fields;
+        mf_fields.state         = fields.state;
+        mf_fields.rate          = fields.rate;
+        mf_fields.mesh_velocity = fields.mesh_velocity;
+        mf->add_cell_residual(scratch.kernel_coefficients,
+                              mf_fields,
+                              scratch.has_force ? &body_force->function() :
+                                                  nullptr,
+                              scratch.has_scaling ? &scaling->function() :
+                                                    nullptr,
+                              residual);
+      }
   }
 
 
@@ -587,21 +593,13 @@ namespace valvefsi
 
   template <int dim>
   void
-  FluidAssembler<dim>::assemble_vms_cell(
-    const bool           with_matrix,
-    ScratchData         &s,
-    VmsPointValues<dim> *store_values,
-    VmsPointFluxes<dim> *store_fluxes) const
+  FluidAssembler<dim>::assemble_vms_cell(const bool   with_matrix,
+                                         ScratchData &s) const
   {
     for (unsigned int q = 0; q < cell_quadrature.size(); ++q)
       {
         gather_point(q, s);
         s.kernel.point_fluxes(s.point, s.fluxes);
-        if (store_values != nullptr)
-          {
-            store_values[q] = s.point;
-            store_fluxes[q] = s.fluxes;
-          }
         s.kernel.add_residual(s.fluxes, s.shapes, s.Rv.data());
         if (with_matrix)
           s.kernel.add_tangent(s.point, s.fluxes, s.shapes, s.K.data());

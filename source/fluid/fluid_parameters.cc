@@ -101,12 +101,13 @@ namespace valvefsi
       Selection("matrix|matrix-free"),
       "What GMRES multiplies with: 'matrix', the assembled Jacobian; "
       "'matrix-free', the exact Jacobian of the current iterate applied by "
-      "sum factorization (MatrixFreeJacobian), so that every Newton step is "
+      "sum factorization (MatrixFreeVms), so that every Newton step is "
       "exact and the matrix is assembled only when the preconditioner is "
-      "built (Jacobian update then has no effect). For fluid cells on a "
-      "fixed mesh whose boundary terms do not enter the matrix: no wall, no "
-      "immersed terms, no Nitsche conditions, no backflow stabilization, "
-      "GMRES only.");
+      "built (Jacobian update then has no effect); the residual's cell "
+      "terms are evaluated by sum factorization as well. For fluid cells, "
+      "on fixed or moving meshes, whose boundary terms do not enter the "
+      "matrix: no wall, no immersed terms, no Nitsche conditions, no "
+      "backflow stabilization, GMRES only.");
     prm.declare_entry(
       "Preconditioner matrix",
       "Jacobian",

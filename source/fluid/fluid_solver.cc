@@ -92,11 +92,6 @@ namespace valvefsi
                 entry,
                 "'matrix-free' applies the fluid cells' terms only; a scene "
                 "with a conforming wall needs 'matrix'.");
-    check_input(geometry.kinematics == nullptr,
-                "Fluid",
-                entry,
-                "'matrix-free' needs a fixed mesh; a scene with mesh motion "
-                "needs 'matrix'.");
     for (const auto &b : bcs)
       check_input(!b.second->face_terms_in_matrix(),
                   "Fluid",
@@ -106,11 +101,12 @@ namespace valvefsi
                     std::to_string(b.first) + " needs 'matrix'.");
     const unsigned int n_q_1d = static_cast<unsigned int>(
       std::lround(std::pow(fluid_assembler->quadrature().size(), 1.0 / dim)));
-    matrix_free_jacobian = std::make_unique<MatrixFreeJacobian<dim>>();
-    matrix_free_jacobian->reinit(*geometry.step,
-                                 dofs,
-                                 zero_constraints,
-                                 n_q_1d);
+    matrix_free_vms  = std::make_unique<MatrixFreeVms<dim>>();
+    matrix_free_q_1d = n_q_1d;
+    // (a moving mesh's geometry is not there before the first step's:
+    // update_mesh_velocity() initializes it then)
+    if (geometry.kinematics == nullptr)
+      matrix_free_vms->reinit(*geometry.step, dofs, zero_constraints, n_q_1d);
     preconditioner_residual.reinit(owned, context.mpi_communicator);
   }
 
@@ -128,7 +124,7 @@ namespace valvefsi
     assemble_residual(step, true);
     assemble_matrix = false;
     std::swap(residual, preconditioner_residual);
-    matrix_free_jacobian->set_linearization(linearization, jacobian);
+    matrix_free_vms->set_constrained_diagonal(jacobian);
     return jacobian;
   }
 
@@ -649,7 +645,8 @@ namespace valvefsi
   FluidSolver<dim>::update_mesh_velocity()
   {
     if (geometry.kinematics == nullptr ||
-        geometry.kinematics->version() == mesh_version)
+        (geometry.kinematics->version() == mesh_version &&
+         (matrix_free_vms == nullptr || matrix_free_vms->initialized())))
       return;
     using Level = typename MeshKinematics<dim>::Level;
     for (const auto level : {Level::step, Level::current})
@@ -660,6 +657,14 @@ namespace valvefsi
         work.compress(dealii::VectorOperation::insert);
         (level == Level::step ? mesh_velocity_step : mesh_velocity_new) = work;
       }
+    // (the matrix-free cell terms keep their own copy of the geometry)
+    if (matrix_free_vms != nullptr && matrix_free_vms->initialized())
+      matrix_free_vms->update_mapping(*geometry.step);
+    else if (matrix_free_vms != nullptr)
+      matrix_free_vms->reinit(*geometry.step,
+                              dofs,
+                              zero_constraints,
+                              matrix_free_q_1d);
     mesh_version = geometry.kinematics->version();
   }
 
@@ -772,11 +777,13 @@ namespace valvefsi
   FluidSolver<dim>::assemble_residual(const TimeStepInfo *step,
                                       const bool          with_matrix)
   {
-    // (matrix-free: a residual for Newton stores its linearization; the
-    // matrix is assembled only for the preconditioner, when
-    // jacobian_for_preconditioner() sets assemble_matrix)
+    // (matrix-free: the residual's cell terms are the matrix-free
+    // evaluation's, which stores their linearization; the matrix is
+    // assembled only for the preconditioner, when
+    // jacobian_for_preconditioner() sets assemble_matrix, with the
+    // element loop's residual)
     const bool matrix =
-      with_matrix && (matrix_free_jacobian == nullptr || assemble_matrix);
+      with_matrix && (matrix_free_vms == nullptr || assemble_matrix);
     dealii::TimerOutput::Scope            scope(context.timer,
                                      matrix ? "fluid: assemble Jacobian" :
                                                          "fluid: assemble residual");
@@ -785,12 +792,16 @@ namespace valvefsi
     typename FluidAssembler<dim>::Options options;
     fields.state   = &state_ghosted;
     options.matrix = matrix;
-    // (the preconditioner's own assembly leaves the linearization of the
-    // Newton residual as it is)
     const bool preconditioner_only =
       matrix && preconditioner_assembler != nullptr;
-    if (matrix_free_jacobian != nullptr && with_matrix && !preconditioner_only)
-      options.linearization = &linearization;
+    if (matrix_free_vms != nullptr && !matrix)
+      {
+        // (its geometry follows the mesh in update_mesh_velocity())
+        Assert(geometry.kinematics == nullptr ||
+                 geometry.kinematics->version() == mesh_version,
+               dealii::ExcInternalError());
+        options.matrix_free = matrix_free_vms.get();
+      }
     update_flow_rates(step, with_matrix);
     if (step != nullptr && geometry.kinematics != nullptr)
       fields.mesh_velocity = &mesh_velocity_step;
@@ -868,7 +879,7 @@ namespace valvefsi
     bool
     jacobian_with_every_residual() const override
     {
-      return fluid.matrix_free_jacobian != nullptr;
+      return fluid.matrix_free_vms != nullptr;
     }
 
     /// The last Jacobian belongs to a time step with the same chain-rule
@@ -880,7 +891,7 @@ namespace valvefsi
     jacobian_reusable() const override
     {
       const auto &k = fluid.jacobian_key;
-      if (step == nullptr || !k.valid || fluid.matrix_free_jacobian != nullptr)
+      if (step == nullptr || !k.valid || fluid.matrix_free_vms != nullptr)
         return false;
       // (a fixed step size is t_{n+1} - t_n up to rounding)
       const auto same = [](const double a, const double b) {
@@ -899,9 +910,9 @@ namespace valvefsi
       {
         dealii::TimerOutput::Scope scope(fluid.context.timer,
                                          "fluid: linear solve");
-        if (fluid.matrix_free_jacobian != nullptr)
+        if (fluid.matrix_free_vms != nullptr)
           {
-            auto &mf = *fluid.matrix_free_jacobian;
+            auto &mf = *fluid.matrix_free_vms;
             lin      = fluid.solver.solve(
               [&mf](dealii::TrilinosWrappers::MPI::Vector       &dst,
                     const dealii::TrilinosWrappers::MPI::Vector &src) {
@@ -1237,7 +1248,7 @@ namespace valvefsi
   FluidSolver<dim>::add_cell_terms(const FluidCellTerms<dim> *term)
   {
     Assert(fluid_assembler, dealii::ExcInternalError());
-    check_input(matrix_free_jacobian == nullptr,
+    check_input(matrix_free_vms == nullptr,
                 "Fluid",
                 "Jacobian operator",
                 "'matrix-free' applies the VMS terms only; a scene with "

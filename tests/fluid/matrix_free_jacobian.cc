@@ -1,12 +1,15 @@
-// MatrixFreeJacobian (the VMS Jacobian applied without a matrix) against
-// the assembled Jacobian of FluidAssembler, whose product is the
-// reference (its tangent is checked against finite differences in
+// MatrixFreeVms (the VMS cell terms without a matrix) against the
+// element loop of FluidAssembler, whose residual and assembled Jacobian are
+// the references (its tangent is checked against finite differences in
 // unit/fluid/tangent): on a randomly distorted mesh with one refined cell
 // (hanging nodes), zero velocity on one boundary, random velocity,
-// pressure, rate and mesh-velocity fields and a body force, for Q1 and Q2
-// in 2D and 3D, steady and transient, ||J_mf x - J x|| / ||J x|| must be
-// below 1e-12 for random x (rounding: about 1e-15). Runs on any number of
-// ranks (mpi/matrix-free-jacobian-np2 runs it on two).
+// pressure, rate and mesh-velocity fields, a body force and a variable
+// tau_M scaling, for Q1 and Q2 in 2D and 3D, steady and transient, the
+// matrix-free residual R_mf (the assembler with Options::matrix_free) and
+// the product J_mf x with its stored linearization for random x must meet
+// ||R_mf - R|| / ||R|| and ||J_mf x - J x|| / ||J x|| below 1e-12
+// (rounding: about 1e-15). Runs on any number of ranks
+// (mpi/matrix-free-jacobian-np2 runs it on two).
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/tria.h>
@@ -20,7 +23,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <valvefsi/fluid/fluid_assembler.h>
-#include <valvefsi/fluid/matrix_free_jacobian.h>
+#include <valvefsi/fluid/matrix_free_vms.h>
 #include <valvefsi/linear_algebra/trilinos_setup.h>
 
 #include <iostream>
@@ -30,7 +33,7 @@ using namespace dealii;
 using namespace valvefsi;
 
 template <int dim>
-double
+std::pair<double, double>
 matrix_free_error(const unsigned int degree, const bool steady)
 {
   Triangulation<dim> serial;
@@ -110,19 +113,21 @@ matrix_free_error(const unsigned int degree, const bool steady)
   options.cm   = steady ? 0.0 : 13.0;
   options.dt   = steady ? 0.0 : 0.05;
   options.time = 0.3;
-  VmsLinearization<dim> lin;
-  options.linearization = &lin;
-  TrilinosWrappers::MPI::Vector R(owned, MPI_COMM_WORLD);
+  TrilinosWrappers::MPI::Vector R(owned, MPI_COMM_WORLD), R_mf(R);
   assembler.assemble(fields, options, constraints, &J, R);
 
-  MatrixFreeJacobian<dim> mf;
+  MatrixFreeVms<dim> mf;
   mf.reinit(mapping, dofs, constraints, degree + 1);
-  mf.set_linearization(lin, J);
+  options.matrix      = false;
+  options.matrix_free = &mf;
+  assembler.assemble(fields, options, constraints, nullptr, R_mf);
+  mf.set_constrained_diagonal(J);
+  R_mf -= R;
   TrilinosWrappers::MPI::Vector Jx(owned, MPI_COMM_WORLD), Mx(Jx);
   J.vmult(Jx, x);
   mf.vmult(Mx, x);
   Mx -= Jx;
-  return Mx.l2_norm() / Jx.l2_norm();
+  return {R_mf.l2_norm() / R.l2_norm(), Mx.l2_norm() / Jx.l2_norm()};
 }
 
 int
@@ -133,15 +138,18 @@ main(int argc, char **argv)
   for (const unsigned int degree : {1u, 2u})
     for (const bool steady : {true, false})
       {
-        const double e2   = matrix_free_error<2>(degree, steady);
-        const double e3   = matrix_free_error<3>(degree, steady);
-        const bool   pass = e2 < 1e-12 && e3 < 1e-12;
-        ok                = ok && pass;
+        const auto e2   = matrix_free_error<2>(degree, steady);
+        const auto e3   = matrix_free_error<3>(degree, steady);
+        const bool pass = e2.first < 1e-12 && e3.first < 1e-12 &&
+                          e2.second < 1e-12 && e3.second < 1e-12;
+        ok = ok && pass;
         if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
           std::cout << (pass ? "PASS" : "FAIL") << " Q" << degree << " "
                     << (steady ? "steady   " : "transient")
-                    << "  ||J_mf x - J x|| / ||J x||  2D " << e2 << "  3D "
-                    << e3 << "  (tolerance 1e-12)" << std::endl;
+                    << "  ||R_mf - R|| / ||R||  2D " << e2.first << "  3D "
+                    << e3.first << "  ||J_mf x - J x|| / ||J x||  2D "
+                    << e2.second << "  3D " << e3.second
+                    << "  (tolerance 1e-12)" << std::endl;
       }
   return ok ? 0 : 1;
 }

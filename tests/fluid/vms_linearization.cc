@@ -92,6 +92,8 @@ discrepancy(const VmsCoefficients &c)
   const VmsKernel<dim> kernel(c);
   VmsPointFluxes<dim>  fl;
   kernel.point_fluxes(v, fl);
+  VmsPointTangent<dim> t;
+  kernel.point_tangent(v, fl, t);
   std::vector<double> K(n_c * n_c * n_s * n_s, 0.0);
   kernel.add_tangent(v, fl, shapes, K.data());
 
@@ -115,7 +117,7 @@ discrepancy(const VmsCoefficients &c)
             d.grad_dp = dN[b];
           }
         VmsFluxVariation<dim> out;
-        kernel.linearized_fluxes(v, fl, d, out);
+        kernel.linearized_fluxes(t, d, out);
         for (unsigned int i = 0; i < n_c; ++i)
           for (unsigned int a = 0; a < n_s; ++a)
             {

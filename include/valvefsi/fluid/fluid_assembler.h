@@ -24,6 +24,9 @@
 
 namespace valvefsi
 {
+  template <int dim>
+  class MatrixFreeVms;
+
   /**
    * Residual and Jacobian of the ALE-VMS incompressible Navier-Stokes
    * equations (Hsu et al. 2015, Eqs. (11)-(18)) on the equal-order
@@ -101,9 +104,11 @@ namespace valvefsi
       /// derivatives of the wall's displacement, velocity and acceleration
       /// with respect to the unknown u_{n+1}
       typename ConformingRegionKernel<dim>::Factors wall_factors;
-      /// if set: the point values and fluxes of every fluid cell's
-      /// quadrature points are stored there (for MatrixFreeJacobian)
-      VmsLinearization<dim> *linearization = nullptr;
+      /// if set (no matrix, no wall, no extra cell terms): the fluid cells'
+      /// VMS terms are evaluated by it, which also stores their
+      /// linearization for its Jacobian product, and the element loop
+      /// visits only the boundary cells for the face terms
+      MatrixFreeVms<dim> *matrix_free = nullptr;
     };
 
     /// Flow rate Q = int (u - uhat).n ds through the boundaries of one
@@ -224,13 +229,9 @@ namespace valvefsi
     void
     gather_point(const unsigned int q, ScratchData &scratch) const;
 
-    /// 2b. The VMS residual (and tangent) of a fluid cell, point by point;
-    /// with @p store, its point values and fluxes go there.
+    /// 2b. The VMS residual (and tangent) of a fluid cell, point by point.
     void
-    assemble_vms_cell(const bool           with_matrix,
-                      ScratchData         &scratch,
-                      VmsPointValues<dim> *store_values = nullptr,
-                      VmsPointFluxes<dim> *store_fluxes = nullptr) const;
+    assemble_vms_cell(const bool with_matrix, ScratchData &scratch) const;
 
     /// 3. A wall cell: the wall's region kernel on the reference
     /// configuration.

@@ -22,7 +22,7 @@ namespace valvefsi
     double       viscosity         = 1e-3; ///< dynamic viscosity mu
     unsigned int degree            = 1;
     unsigned int quadrature_points = 0; ///< 0: degree + 1
-    /// Jacobian operator = matrix-free (MatrixFreeJacobian in GMRES)
+    /// Jacobian operator = matrix-free (MatrixFreeVms in GMRES)
     bool matrix_free = false;
     /// Preconditioner matrix = Q1 iso Q2 (with matrix_free and degree 2)
     bool        q1_iso_preconditioner = false;

@@ -18,7 +18,7 @@
 #include <valvefsi/fluid/boundary_condition.h>
 #include <valvefsi/fluid/fluid_assembler.h>
 #include <valvefsi/fluid/fluid_parameters.h>
-#include <valvefsi/fluid/matrix_free_jacobian.h>
+#include <valvefsi/fluid/matrix_free_vms.h>
 #include <valvefsi/linear_algebra/extrapolation_error.h>
 #include <valvefsi/linear_algebra/linear_solver.h>
 
@@ -374,13 +374,14 @@ namespace valvefsi
 
     unsigned int n_jacobians = 0; ///< Jacobian assemblies (for run.json)
 
-    /// Jacobian operator = matrix-free: the operator, the linearization
-    /// of the last residual evaluation it applies, and the residual the
-    /// matrix assembly for the preconditioner writes (not the Newton's).
-    std::unique_ptr<MatrixFreeJacobian<dim>> matrix_free_jacobian;
-    VmsLinearization<dim>                    linearization;
-    dealii::TrilinosWrappers::MPI::Vector    preconditioner_residual;
-    bool                                     assemble_matrix =
+    /// Jacobian operator = matrix-free: the cell terms' residual and
+    /// operator (it applies the linearization of the last residual
+    /// evaluation), and the residual the matrix assembly for the
+    /// preconditioner writes (not the Newton's).
+    std::unique_ptr<MatrixFreeVms<dim>>   matrix_free_vms;
+    unsigned int                          matrix_free_q_1d = 0;
+    dealii::TrilinosWrappers::MPI::Vector preconditioner_residual;
+    bool                                  assemble_matrix =
       false; ///< matrix-free: this assembly is the matrix's
 
     /// Matrix-free: check that the scene's terms are all cell terms of

@@ -103,6 +103,34 @@ namespace valvefsi
   };
 
   /**
+   * What the directional derivative of the residual at one point
+   * (VmsKernel::linearized_fluxes()) needs of the point's values and
+   * fluxes, with the products that do not depend on the direction
+   * precomputed (VmsKernel::point_tangent()): 31 numbers in 3D instead of
+   * the 64 of VmsPointValues and VmsPointFluxes. A matrix-free Jacobian
+   * stores one per quadrature point.
+   */
+  template <int dim>
+  struct VmsPointTangent
+  {
+    dealii::Tensor<2, dim> grad_u;
+    dealii::Tensor<1, dim> adv;       ///< a = u - uhat
+    dealii::Tensor<1, dim> vp;        ///< u'
+    dealii::Tensor<1, dim> grad_u_vp; ///< grad u u'
+    /// d tau_M / d a = -tau_M^3 / s^2 G a
+    dealii::Tensor<1, dim> dtau_m;
+    /// u' / tau_M
+    dealii::Tensor<1, dim> vp_over_tau_m;
+    /// d taubar / d u' = -taubar^3 G u'
+    dealii::Tensor<1, dim> dtau_bar;
+    double                 tau_m_over_rho = 0;
+    /// d p' / d tau_M = rho tau_C div u / tau_M
+    double dpp_dtau_m = 0;
+    double rho_tau_c  = 0; ///< -d p' / d div u
+    double tau_bar    = 0;
+  };
+
+  /**
    * A variation of the unknowns at one quadrature point, for the
    * directional derivative of the residual (VmsKernel::linearized_fluxes):
    * the velocity variation at t_{n+1} (value, gradient and
@@ -189,14 +217,19 @@ namespace valvefsi
                 const VmsShapes<dim>      &shapes,
                 double                    *K) const;
 
+    /// What linearized_fluxes() needs of the point (values and fluxes).
+    DEAL_II_ALWAYS_INLINE inline void
+    point_tangent(const VmsPointValues<dim> &v,
+                  const VmsPointFluxes<dim> &fl,
+                  VmsPointTangent<dim>      &out) const;
+
     /**
      * The exact directional derivative of the point's residual fluxes
      * along the variation @p d (the same linearization as add_tangent(),
      * contracted with d instead of expanded over the trial functions).
      */
     DEAL_II_ALWAYS_INLINE inline void
-    linearized_fluxes(const VmsPointValues<dim>    &v,
-                      const VmsPointFluxes<dim>    &fl,
+    linearized_fluxes(const VmsPointTangent<dim>   &t,
                       const VmsPointVariation<dim> &d,
                       VmsFluxVariation<dim>        &out) const;
 
@@ -373,32 +406,49 @@ namespace valvefsi
 
   template <int dim>
   DEAL_II_ALWAYS_INLINE inline void
-  VmsKernel<dim>::linearized_fluxes(const VmsPointValues<dim>    &v,
-                                    const VmsPointFluxes<dim>    &fl,
+  VmsKernel<dim>::point_tangent(const VmsPointValues<dim> &v,
+                                const VmsPointFluxes<dim> &fl,
+                                VmsPointTangent<dim>      &out) const
+  {
+    out.grad_u    = v.grad_u;
+    out.adv       = fl.adv;
+    out.vp        = fl.vp;
+    out.grad_u_vp = fl.grad_u_vp;
+    out.dtau_m =
+      (-fl.tau_m * fl.tau_m * fl.tau_m / (v.s * v.s)) * (v.G * fl.adv);
+    out.vp_over_tau_m = fl.vp / fl.tau_m;
+    out.dtau_bar      = (-fl.tau_bar * fl.tau_bar * fl.tau_bar) * (v.G * fl.vp);
+    out.tau_m_over_rho = fl.tau_m / c.rho;
+    out.dpp_dtau_m     = c.rho * fl.tau_c * fl.div_u / fl.tau_m;
+    out.rho_tau_c      = c.rho * fl.tau_c;
+    out.tau_bar        = fl.tau_bar;
+  }
+
+
+
+  template <int dim>
+  DEAL_II_ALWAYS_INLINE inline void
+  VmsKernel<dim>::linearized_fluxes(const VmsPointTangent<dim>   &t,
                                     const VmsPointVariation<dim> &d,
                                     VmsFluxVariation<dim>        &out) const
   {
     const double rho = c.rho;
     const double cf  = c.cf;
-    const auto  &adv = fl.adv;
-    const auto  &vp  = fl.vp;
+    const auto  &adv = t.adv;
+    const auto  &vp  = t.vp;
     // d a = cf du; d (du/dt + grad u a) = cm du + cf (grad du a + grad u du)
     const dealii::Tensor<1, dim> dadv = cf * d.du;
     const dealii::Tensor<1, dim> dconv =
-      c.cm * d.du + cf * (d.grad_du * adv) + v.grad_u * dadv;
+      c.cm * d.du + cf * (d.grad_du * adv) + t.grad_u * dadv;
     const dealii::Tensor<1, dim> drm =
       rho * dconv + d.grad_dp - (cf * c.mu) * d.visc;
-    // d tau_M = -tau_M^3 / s^2 (G a) . d a
-    const double dtau_m =
-      -fl.tau_m * fl.tau_m * fl.tau_m / (v.s * v.s) * ((v.G * adv) * dadv);
-    out.dvp             = (dtau_m / fl.tau_m) * vp - (fl.tau_m / rho) * drm;
-    const double dtau_c = -fl.tau_c * dtau_m / fl.tau_m;
+    // d tau_M = -tau_M^3 / s^2 (G a) . d a; d tau_C = -tau_C d tau_M / tau_M
+    const double dtau_m = t.dtau_m * dadv;
+    out.dvp             = dtau_m * t.vp_over_tau_m - t.tau_m_over_rho * drm;
     const double ddiv   = cf * dealii::trace(d.grad_du);
-    const double dpp    = -rho * (dtau_c * fl.div_u + fl.tau_c * ddiv);
+    const double dpp    = t.dpp_dtau_m * dtau_m - t.rho_tau_c * ddiv;
     const dealii::Tensor<1, dim> dg =
-      v.grad_u * out.dvp + cf * (d.grad_du * vp);
-    const double dtb =
-      -fl.tau_bar * fl.tau_bar * fl.tau_bar * ((v.G * vp) * out.dvp);
+      t.grad_u * out.dvp + cf * (d.grad_du * vp);
 
     out.dA = rho * dconv;
     if (c.cross)
@@ -409,16 +459,21 @@ namespace valvefsi
       {
         dB[i][i] -= d.dp + dpp;
         for (unsigned int k = 0; k < dim; ++k)
-          {
-            dB[i][k] -= rho * (dadv[k] * vp[i] + adv[k] * out.dvp[i]);
-            if (c.reynolds)
-              dB[i][k] -= rho * (out.dvp[k] * vp[i] + vp[k] * out.dvp[i]);
-            if (fl.tau_bar > 0)
-              dB[i][k] +=
-                rho *
-                (dtb * vp[k] * fl.grad_u_vp[i] +
-                 fl.tau_bar * (out.dvp[k] * fl.grad_u_vp[i] + vp[k] * dg[i]));
-          }
+          dB[i][k] -= rho * (dadv[k] * vp[i] + adv[k] * out.dvp[i]);
+      }
+    if (c.reynolds)
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int k = 0; k < dim; ++k)
+          dB[i][k] -= rho * (out.dvp[k] * vp[i] + vp[k] * out.dvp[i]);
+    // (taubar vanishes where it was left out, and so does its derivative)
+    if (c.tau_bar_on)
+      {
+        const double dtb = t.dtau_bar * out.dvp;
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int k = 0; k < dim; ++k)
+            dB[i][k] +=
+              rho * (dtb * vp[k] * t.grad_u_vp[i] +
+                     t.tau_bar * (out.dvp[k] * t.grad_u_vp[i] + vp[k] * dg[i]));
       }
     out.dC = ddiv;
   }

@@ -8,22 +8,21 @@
 namespace valvefsi
 {
   /**
-   * The point values and fluxes of the VMS residual at every quadrature
-   * point of the locally owned fluid cells, as FluidAssembler::assemble()
-   * computed them (Options::linearization), with the kernel's coefficients:
-   * everything the exact Jacobian depends on, so that a matrix-free
-   * evaluation (MatrixFreeJacobian) applies the same derivative as the
-   * assembled matrix. Entry active_cell_index * n_q + q; cells that were
-   * not assembled as fluid cells are flagged in fluid_cell.
+   * What the derivative of the VMS residual needs at every quadrature
+   * point of the locally owned fluid cells (VmsPointTangent), as the
+   * matrix-free residual (MatrixFreeVms::add_cell_residual()) computed them,
+   * with the kernel's coefficients: everything the exact Jacobian depends on,
+   * so that MatrixFreeVms::vmult() applies the same derivative as the assembled
+   * matrix. Entry active_cell_index * n_q + q; cells that were not
+   * evaluated are flagged in fluid_cell.
    */
   template <int dim>
   struct VmsLinearization
   {
-    VmsCoefficients                  coefficients;
-    unsigned int                     n_q = 0;
-    std::vector<VmsPointValues<dim>> values;
-    std::vector<VmsPointFluxes<dim>> fluxes;
-    std::vector<bool>                fluid_cell;
+    VmsCoefficients                   coefficients;
+    unsigned int                      n_q = 0;
+    std::vector<VmsPointTangent<dim>> points;
+    std::vector<bool>                 fluid_cell;
   };
 } // namespace valvefsi
 
