@@ -252,6 +252,20 @@ valvefsi_test(NAME cardio/artery-lv-resistance LABEL quick COMMAND
   --prm ${PRM}/artery-lv-resistance.prm --output-dir ${OUT}/artery-lv-resistance
   --set "Time/End time=0.01" --set "Output/Interval=5"
   --flow "Q(inflow)" --flow "Q(outflow)" --tolerance 2e-3)
+# One cardiac cycle (0.86 s: ejection, then flow reversal through both ends
+# in diastole) with adaptive time steps at refinement 0: the lumen's mass
+# balance holds to O(dt^2) over the whole cycle (observed 6.5e-4, as with
+# fixed steps of 1e-3), in at most 200 steps where fixed steps of 1e-3 take
+# 860 (observed 157; doc/benchmarks/adaptive-artery.md compares the flow
+# with the fixed steps: 7e-4 on the outflow's maximum and mean).
+valvefsi_test(NAME cardio/artery-cycle-adaptive LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/mass_balance.py --exe ${EXE}
+  --prm ${PRM}/artery-lv-resistance.prm --output-dir ${OUT}/artery-cycle-adaptive
+  --set Output/Format=none --set "Time/End time=0.86"
+  --set "Time/Adaptive time step=true" --set "Time/Error tolerance=1e-2"
+  --set "Time/Maximum time step=1e-2"
+  --flow "Q(inflow)" --flow "Q(outflow)" --tolerance 2e-3
+  --max-steps 200 --end-time 0.86)
 # The mean inflow pressure follows the LV table in mmHg x 1333.22 (0.2 %;
 # backflow stabilization off at the inflow, where it adds about
 # gamma rho (u.n)^2); the outflow pressure follows p0 + R Q (0.1 %).

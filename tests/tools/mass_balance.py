@@ -5,9 +5,12 @@ plus the rate of change of the fluid volume (--rate COLUMN, the mesh
 motion's dV_dt = int div(uhat) dx) must add up to zero,
   |sum Q + dV/dt| <= TOL * max_t |dV/dt|,
 and the minimum Jacobian ratio (--jacobian COLUMN) must stay positive.
-The finite-difference rate (V_{n+1} - V_{n-1}) / (2 dt) of the volume column
-(--volume) is compared with dV/dt and printed (a consistency check of the
-volume rate itself, bounded by --fd-tolerance).
+The finite-difference rate of the volume column (--volume; (V_{n+1} -
+V_{n-1}) / (2 dt) on even steps, its second-order form on uneven ones) is
+compared with dV/dt and printed (a consistency check of the volume rate
+itself, bounded by --fd-tolerance). With --max-steps the run
+must also have taken at most that many time steps and reached --end-time
+(adaptive time stepping over a given interval).
 """
 import json
 import os
@@ -25,6 +28,8 @@ def main():
     p.add_argument("--jacobian", default="min_J")
     p.add_argument("--tolerance", type=float, required=True)
     p.add_argument("--fd-tolerance", type=float, default=0.1)
+    p.add_argument("--max-steps", type=int, default=None)
+    p.add_argument("--end-time", type=float, default=None)
     a = p.parse_args()
     rc = run_scene(a.exe, a.prm, a.set, a.output_dir, a.np, a.mpiexec)
     run = json.load(open(os.path.join(a.output_dir, "run.json")))
@@ -39,9 +44,21 @@ def main():
     min_j = min(float(r[a.jacobian]) for r in rows)
     t = [float(r["time"]) for r in rows]
     v = [float(r[a.volume]) for r in rows]
-    fd = max(abs((v[i + 1] - v[i - 1]) / (t[i + 1] - t[i - 1]) - rate[i])
-             for i in range(1, len(rows) - 1)) / scale
+    def derivative(i):
+        # second order on uneven steps (adaptive time stepping); on even
+        # steps the central difference (v[i+1] - v[i-1]) / (2 dt)
+        h1, h2 = t[i] - t[i - 1], t[i + 1] - t[i]
+        return (-h2 / (h1 * (h1 + h2)) * v[i - 1] + (h2 - h1) / (h1 * h2) * v[i]
+                + h1 / (h2 * (h1 + h2)) * v[i + 1])
+    fd = max(abs(derivative(i) - rate[i]) for i in range(1, len(rows) - 1)) / scale
     ok = balance <= a.tolerance and min_j > 0 and fd <= a.fd_tolerance
+    if a.max_steps is not None:
+        steps_ok = run["steps"] <= a.max_steps
+        end_ok = a.end_time is None or abs(t[-1] - a.end_time) <= 1e-9 * max(1.0, a.end_time)
+        print("%s %d steps (at most %d) to t = %.6g%s"
+              % ("PASS" if steps_ok and end_ok else "FAIL", run["steps"], a.max_steps, t[-1],
+                 "" if a.end_time is None else " (end time %g)" % a.end_time))
+        ok = ok and steps_ok and end_ok
     print("%s mass balance max |sum Q + dV/dt| / max |dV/dt| = %.3e (tolerance "
           "%.1e); min J/J_ref = %.4f; volume rate against the finite "
           "difference of the volume %.2e (tolerance %.1e); max |dV/dt| = %.4g; "
