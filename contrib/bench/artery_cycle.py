@@ -9,10 +9,12 @@ and on two ranks: time steps, rejected steps, Newton and GMRES iterations,
 preconditioner setups, wall time per step and per cycle, peak memory, and
 the outflow rate's maximum and cycle mean with np = 2 against np = 1.
 
-Before it, the baseline in the same invocation: the first 10 steps of
-systole (fixed dt = 1e-3) on the refinement-2 mesh with the Newton
-tolerances of the scene before this benchmark (relative 1e-8, absolute
-1e-6) against the scene's (relative 1e-3, absolute 1e-2).
+Before it, the baseline in the same invocation: the Newton tolerance of
+each coupling pass, on the first 10 steps of systole (fixed dt = 1e-3) on
+the refinement-2 mesh and over one cycle at refinement 0 (adaptive steps as
+above): the default (relative 1e-8, absolute 1e-6, the scene's before),
+relative 1e-3 with absolute 1e-2 (the setting of the cycle rows) and
+relative 1e-3 with absolute 1e-6 (the scene's now).
 
 Writes doc/benchmarks/artery-cycle.md.
 
@@ -30,11 +32,18 @@ import bench_common as bc  # noqa: E402
 
 PRM = os.path.join(bc.ROOT, "prm", "artery-lv-resistance.prm")
 N = "Fluid/Nonlinear solver/"
-OLD_NEWTON = [N + "Relative tolerance=1e-8", N + "Absolute tolerance=1e-6"]
+NEWTON = [("relative 1e-8, absolute 1e-6 (default; baseline)", "old",
+           [N + "Relative tolerance=1e-8", N + "Absolute tolerance=1e-6"]),
+          ("relative 1e-3, absolute 1e-2 (the cycle rows')", "new",
+           [N + "Relative tolerance=1e-3", N + "Absolute tolerance=1e-2"]),
+          ("relative 1e-3, absolute 1e-6 (the scene's)", "scene", [])]
 WINDOW = ["Geometry/Global refinement=2", "Time/Time step=1e-3", "Time/End time=0.01"]
-CYCLE = ["Geometry/Global refinement=2", "Geometry/Pipe/Axial cells=16",
-         "Time/End time=0.86", "Time/Time step=1e-3", "Time/Adaptive time step=true",
-         "Time/Error tolerance=1e-2", "Time/Maximum time step=1e-2"]
+ADAPTIVE = ["Time/End time=0.86", "Time/Time step=1e-3", "Time/Adaptive time step=true",
+            "Time/Error tolerance=1e-2", "Time/Maximum time step=1e-2"]
+# (measured with absolute 1e-2 before the scene went back to 1e-6; the run
+# takes over an hour, so the page keeps that setting and says so)
+CYCLE = (["Geometry/Global refinement=2", "Geometry/Pipe/Axial cells=16"] + ADAPTIVE
+         + NEWTON[1][2])
 
 
 def run(tag, sets, np_=1):
@@ -60,10 +69,9 @@ def flow(rows):
 
 def main():
     t0 = time.time()
-    window = []
-    for label, sets in (("relative 1e-8, absolute 1e-6 (before; baseline)", OLD_NEWTON),
-                        ("relative 1e-3, absolute 1e-2 (the scene's)", [])):
-        info, rows = run("window-" + ("old" if sets else "new"), WINDOW + sets)
+    window, coarse = [], []
+    for label, tag, sets in NEWTON:
+        info, rows = run("window-" + tag, WINDOW + sets)
         n, s = info["nonlinear_iterations"], info["steps"]
         last = rows[-1]
         window.append([label, info["dofs"]["total"], s, "%.1f" % (n / s),
@@ -77,6 +85,19 @@ def main():
     for r in window:
         r.append("%.1e / %.1e" % (abs(r[8] / q0 - 1), abs(r[9] / u0 - 1)))
         r[8], r[9] = "%.7g" % r[8], "%.7g" % r[9]
+    for label, tag, sets in NEWTON:
+        info, rows = run("ref0-" + tag, ["Geometry/Global refinement=0"] + ADAPTIVE + sets)
+        qmax, mean, balance = flow(rows)
+        s, n = info["steps"], info["nonlinear_iterations"]
+        limit = sum(1 for r in rows if int(r["coupling_passes"]) >= 10)
+        coarse.append([label, info["dofs"]["total"], s, info["coupling_passes"], limit, n,
+                       info["linear_iterations"], "%.1f" % info["wall_time"], qmax, mean,
+                       "%.1e" % balance])
+        print(" | ".join(str(c) for c in coarse[-1]), flush=True)
+    q0, m0 = coarse[0][8], coarse[0][9]
+    for r in coarse:
+        r[8] = "%.6f (%+.1e)" % (r[8], r[8] / q0 - 1)
+        r[9] = "%.6f (%+.1e)" % (r[9], r[9] / m0 - 1)
 
     cycle, ref = [], None
     for np_ in (1, 2):
@@ -87,7 +108,9 @@ def main():
             ref = (qmax, mean)
         s, n = info["steps"], max(1, info["nonlinear_iterations"])
         dofs = info["dofs"]["total"]
+        limit = sum(1 for r in rows if int(r["coupling_passes"]) >= 10)
         cycle.append([np_, dofs, "%s (t = %.3f)" % (info["status"], float(rows[-1]["time"])), s,
+                      "%.1f (%d)" % (info["coupling_passes"] / s, limit),
                       a.get("rejected_steps", "-"),
                       "%.2g / %.2g" % (a["smallest_time_step"], a["largest_time_step"]) if a else "-",
                       "%.1f" % (n / s), "%.1f" % (info["linear_iterations"] / n),
@@ -103,21 +126,31 @@ def main():
            "`prm/artery-lv-resistance.prm` with its default solvers (fluid+wall: GMRES "
            "with ILU(3), one Newton system; mesh motion: CG with AMG), one run each.\n\n"
            % (time.strftime("%Y-%m-%d"), bc.machine(), time.time() - t0))
-    md += ("## Baseline in the same invocation: the Newton tolerances per coupling pass\n\n"
+    md += ("## Baseline in the same invocation: the Newton tolerance of each coupling pass\n\n"
            "The first 10 steps of systole, dt = 1e-3, `Global refinement = 2`, one rank. "
            "Per step: Newton iterations of all coupling passes, coupling passes; "
-           "GMRES per Newton step; the last two columns are relative to the first row "
+           "GMRES per Newton step; the last column is relative to the first row "
            "at the last step.\n\n")
     md += bc.table(["Newton tolerance", "DoFs", "steps", "Newton / step", "GMRES / Newton",
                     "passes / step", "ILU setup [s]", "wall [s]", "Q(outflow)", "u_x(mid)",
                     "ΔQ / Δu_x"], window)
+    md += ("\nOne cycle at `Global refinement = 0` with the adaptive steps below; 'at the "
+           "limit': steps whose coupling passes stopped at `Scene/Coupling/Iterations` = 10 "
+           "without reaching the coupling tolerance 1e-6. The outflow's maximum and mean are "
+           "relative to the first row.\n\n")
+    md += bc.table(["Newton tolerance", "DoFs", "steps", "passes", "at the limit", "Newton",
+                    "GMRES", "wall [s]", "Q_out max", "Q_out mean", "balance"], coarse)
     md += ("\n## One cycle (0.86 s) from rest at 80 mmHg\n\n"
            "`Global refinement = 2`, `Geometry/Pipe/Axial cells = 16`; `Time/Adaptive "
            "time step = true`, `Error tolerance = 1e-2`, first step 1e-3, `Maximum time "
-           "step = 1e-2`. The outflow's maximum and mean are compared with np = 1 "
+           "step = 1e-2`; Newton per coupling pass to relative 1e-3 and absolute 1e-2 (the "
+           "setting when this was measured; with it the slow diastolic steps run to the pass "
+           "limit, counted in brackets, which the scene's absolute 1e-6 avoids, see the "
+           "refinement-0 table). The outflow's maximum and mean are compared with np = 1 "
            "(relative difference in brackets); 'balance' is max |Q_in + Q_out + dV/dt| / "
            "max |dV/dt| over the steps.\n\n")
-    md += bc.table(["np", "DoFs", "status", "steps", "rejected", "dt min / max [s]",
+    md += bc.table(["np", "DoFs", "status", "steps", "passes / step (at the limit)", "rejected",
+                    "dt min / max [s]",
                     "Newton / step", "GMRES / Newton", "ILU setups", "wall / step [s]",
                     "wall / cycle [s]", "peak memory [KB/DoF]", "Q_out max", "Q_out mean",
                     "balance"], cycle)
