@@ -5,7 +5,7 @@ wall, LV pressure inflow, resistance outflow, mesh motion following the
 wall; fluid+wall by GMRES with ILU(3)), at more than 200k DoFs
 (`Global refinement = 2` with 16 axial coarse cells instead of 8), with
 adaptive time steps (tolerance 1e-2, first step 1e-3, at most 1e-2), on one
-and on two ranks: time steps, rejected steps, Newton and GMRES iterations,
+and (with --np2) on two ranks: time steps, rejected steps, Newton and GMRES iterations,
 preconditioner setups, wall time per step and per cycle, peak memory, and
 the outflow rate's maximum and cycle mean with np = 2 against np = 1.
 
@@ -18,9 +18,9 @@ relative 1e-3 with absolute 1e-6 (the scene's now).
 
 Writes doc/benchmarks/artery-cycle.md.
 
-  contrib/bench/artery_cycle [--reuse]   (--reuse: read runs already in
-                                          VALVEFSI_BENCH_DIR instead of
-                                          repeating them)
+  contrib/bench/artery_cycle [--reuse] [--np2]
+      --reuse: read runs already in VALVEFSI_BENCH_DIR instead of repeating them
+      --np2:   also the cycle on two ranks (another hour or more)
 """
 import json
 import os
@@ -100,7 +100,7 @@ def main():
         r[9] = "%.6f (%+.1e)" % (r[9], r[9] / m0 - 1)
 
     cycle, ref = [], None
-    for np_ in (1, 2):
+    for np_ in (1, 2) if "--np2" in sys.argv else (1,):
         info, rows = run("np%d" % np_, CYCLE, np_)
         a = info.get("adaptive_time_step", {})
         qmax, mean, balance = flow(rows)
