@@ -257,7 +257,7 @@ valvefsi_test(NAME cardio/artery-lv-resistance LABEL quick COMMAND
 # balance holds to O(dt^2) over the whole cycle (observed 6.5e-4, as with
 # fixed steps of 1e-3), in at most 200 steps where fixed steps of 1e-3 take
 # 860 (observed 157; doc/benchmarks/adaptive-artery.md compares the flow
-# with the fixed steps: 7e-4 on the outflow's maximum and mean).
+# with the fixed steps: 8e-4 on the outflow's maximum and mean).
 valvefsi_test(NAME cardio/artery-cycle-adaptive LABEL quick COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/mass_balance.py --exe ${EXE}
   --prm ${PRM}/artery-lv-resistance.prm --output-dir ${OUT}/artery-cycle-adaptive

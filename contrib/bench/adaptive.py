@@ -111,13 +111,7 @@ def artery():
         results = list(pool.map(one, cases))
     table, ref = [], None
     for (kind, label, sets), (info, rows) in results:
-        t = [float(r["time"]) for r in rows]
-        q = [float(r["Q(outflow)"]) for r in rows]
-        # mean over the cycle by the trapezoidal rule on the steps taken
-        mean = sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1]) for i in range(1, len(t))) / (t[-1] - 0.0)
-        balance = max(abs(float(r["Q(inflow)"]) + float(r["Q(outflow)"]) + float(r["dV_dt"]))
-                      for r in rows) / max(abs(float(r["dV_dt"])) for r in rows)
-        qmax = max(q)
+        qmax, mean, balance = bc.outflow_summary(rows)
         if ref is None:
             ref = (qmax, mean)
         a = info.get("adaptive_time_step", {})

@@ -22,6 +22,7 @@ Writes doc/benchmarks/artery-cycle.md.
       --reuse: read runs already in VALVEFSI_BENCH_DIR instead of repeating them
       --np2:   also the cycle on two ranks (another hour or more)
 """
+import csv
 import json
 import os
 import sys
@@ -52,25 +53,12 @@ RUN_TIME = [0.0]  # wall time of the runs on this page, reused ones included
 def run(tag, sets, np_=1):
     out = os.path.join(bc.WORK, "artery-cycle-" + tag)
     if "--reuse" in sys.argv and os.path.isfile(os.path.join(out, "run.json")):
-        import csv
         with open(os.path.join(out, "functionals.csv")) as f:
             info, rows = json.load(open(os.path.join(out, "run.json"))), list(csv.DictReader(f))
     else:
         info, rows = bc.run(PRM, sets, out, np_=np_, allow_diverged=True)
     RUN_TIME[0] += info["wall_time"]
     return info, rows
-
-
-def flow(rows):
-    """Maximum of the outflow rate, its cycle mean (trapezoidal rule on the
-    steps taken) and the mass balance max |Q_in + Q_out + dV/dt| / max |dV/dt|."""
-    t = [0.0] + [float(r["time"]) for r in rows]
-    q = [float(r["Q(outflow)"]) for r in rows]
-    q = [q[0]] + q
-    mean = sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1]) for i in range(1, len(t))) / t[-1]
-    balance = max(abs(float(r["Q(inflow)"]) + float(r["Q(outflow)"]) + float(r["dV_dt"]))
-                  for r in rows) / max(abs(float(r["dV_dt"])) for r in rows)
-    return max(q), mean, balance
 
 
 def main():
@@ -92,9 +80,9 @@ def main():
         r[8], r[9] = "%.7g" % r[8], "%.7g" % r[9]
     for label, tag, sets in NEWTON:
         info, rows = run("ref0-" + tag, ["Geometry/Global refinement=0"] + ADAPTIVE + sets)
-        qmax, mean, balance = flow(rows)
+        qmax, mean, balance = bc.outflow_summary(rows)
         s, n = info["steps"], info["nonlinear_iterations"]
-        limit = sum(1 for r in rows if int(r["coupling_passes"]) >= 10)
+        limit = bc.coupling_limit_steps(info, rows)
         coarse.append([label, info["dofs"]["total"], s, info["coupling_passes"], limit, n,
                        info["linear_iterations"], "%.1f" % info["wall_time"], qmax, mean,
                        "%.1e" % balance])
@@ -108,12 +96,12 @@ def main():
     for np_ in (1, 2) if "--np2" in sys.argv else (1,):
         info, rows = run("np%d" % np_, CYCLE, np_)
         a = info.get("adaptive_time_step", {})
-        qmax, mean, balance = flow(rows)
+        qmax, mean, balance = bc.outflow_summary(rows)
         if ref is None:
             ref = (qmax, mean)
         s, n = info["steps"], max(1, info["nonlinear_iterations"])
         dofs = info["dofs"]["total"]
-        limit = sum(1 for r in rows if int(r["coupling_passes"]) >= 10)
+        limit = bc.coupling_limit_steps(info, rows)
         cycle.append([np_, dofs, "%s (t = %.3f)" % (info["status"], float(rows[-1]["time"])), s,
                       "%.1f (%d)" % (info["coupling_passes"] / s, limit),
                       a.get("rejected_steps", "-"),
@@ -140,8 +128,8 @@ def main():
                     "passes / step", "ILU setup [s]", "wall [s]", "Q(outflow)", "u_x(mid)",
                     "ΔQ / Δu_x"], window)
     md += ("\nOne cycle at `Global refinement = 0` with the adaptive steps below; 'at the "
-           "limit': steps whose coupling passes stopped at `Scene/Coupling/Iterations` = 10 "
-           "without reaching the coupling tolerance 1e-6. The outflow's maximum and mean are "
+           "limit': steps whose coupling passes stopped at `Scene/Coupling/Iterations` "
+           "without reaching the coupling tolerance. The outflow's maximum and mean are "
            "relative to the first row.\n\n")
     md += bc.table(["Newton tolerance", "DoFs", "steps", "passes", "at the limit", "Newton",
                     "GMRES", "wall [s]", "Q_out max", "Q_out mean", "balance"], coarse)

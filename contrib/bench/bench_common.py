@@ -65,6 +65,24 @@ def phase(info, name):
     return info["wall_time_per_phase"].get(name, 0.0)
 
 
+def outflow_summary(rows):
+    """Of a moving-lumen run: the outflow rate's maximum, its mean over the
+    run (trapezoidal rule on the steps taken, divided by the end time) and
+    the mass balance max |Q_in + Q_out + dV/dt| / max |dV/dt| over the steps."""
+    t = [float(r["time"]) for r in rows]
+    q = [float(r["Q(outflow)"]) for r in rows]
+    mean = sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1]) for i in range(1, len(t))) / t[-1]
+    balance = max(abs(float(r["Q(inflow)"]) + float(r["Q(outflow)"]) + float(r["dV_dt"]))
+                  for r in rows) / max(abs(float(r["dV_dt"])) for r in rows)
+    return max(q), mean, balance
+
+
+def coupling_limit_steps(info, rows):
+    """Steps whose coupling passes stopped at Scene/Coupling/Iterations."""
+    limit = int(info["parameters"]["Scene"]["Coupling"]["Iterations"])
+    return sum(1 for r in rows if int(r["coupling_passes"]) >= limit)
+
+
 def write_doc(name, md):
     """Write the Markdown page doc/benchmarks/NAME and say so."""
     path = os.path.join(ROOT, "doc", "benchmarks", name)

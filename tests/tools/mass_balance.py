@@ -8,9 +8,9 @@ and the minimum Jacobian ratio (--jacobian COLUMN) must stay positive.
 The finite-difference rate of the volume column (--volume; (V_{n+1} -
 V_{n-1}) / (2 dt) on even steps, its second-order form on uneven ones) is
 compared with dV/dt and printed (a consistency check of the volume rate
-itself, bounded by --fd-tolerance). With --max-steps the run
-must also have taken at most that many time steps and reached --end-time
-(adaptive time stepping over a given interval).
+itself, bounded by --fd-tolerance). --max-steps N: the run took at most N
+time steps; --end-time T: its last step is at T (adaptive time stepping
+over a given interval).
 """
 import json
 import os
@@ -54,11 +54,14 @@ def main():
     ok = balance <= a.tolerance and min_j > 0 and fd <= a.fd_tolerance
     if a.max_steps is not None:
         steps_ok = run["steps"] <= a.max_steps
-        end_ok = a.end_time is None or abs(t[-1] - a.end_time) <= 1e-9 * max(1.0, a.end_time)
-        print("%s %d steps (at most %d) to t = %.6g%s"
-              % ("PASS" if steps_ok and end_ok else "FAIL", run["steps"], a.max_steps, t[-1],
-                 "" if a.end_time is None else " (end time %g)" % a.end_time))
-        ok = ok and steps_ok and end_ok
+        print("%s %d steps (at most %d)" % ("PASS" if steps_ok else "FAIL", run["steps"],
+                                            a.max_steps))
+        ok = ok and steps_ok
+    if a.end_time is not None:
+        end_ok = abs(t[-1] - a.end_time) <= 1e-9 * max(1.0, a.end_time)
+        print("%s last step at t = %.9g (end time %g)" % ("PASS" if end_ok else "FAIL", t[-1],
+                                                          a.end_time))
+        ok = ok and end_ok
     print("%s mass balance max |sum Q + dV/dt| / max |dV/dt| = %.3e (tolerance "
           "%.1e); min J/J_ref = %.4f; volume rate against the finite "
           "difference of the volume %.2e (tolerance %.1e); max |dV/dt| = %.4g; "
