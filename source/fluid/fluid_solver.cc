@@ -54,6 +54,11 @@ namespace valvefsi
     if (has_pin)
       pinned_dof = find_pressure_pin();
     make_zero_constraints();
+    check_input(params.matrix_free || !solver.two_level(),
+                "Fluid/Linear solver",
+                "Preconditioner",
+                "'p-multigrid' smooths with the matrix-free operator; it "
+                "needs Fluid/Jacobian operator = matrix-free.");
     fluid_assembler = std::make_unique<FluidAssembler<dim>>(
       params, *geometry.step, dofs, const_bcs, context.constants);
     fluid_assembler->set_wall(wall, geometry.reference);
@@ -108,6 +113,57 @@ namespace valvefsi
     if (geometry.kinematics == nullptr)
       matrix_free_vms->reinit(*geometry.step, dofs, zero_constraints, n_q_1d);
     preconditioner_residual.reinit(owned, context.mpi_communicator);
+    if (multigrid())
+      setup_coarse_level();
+  }
+
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::setup_coarse_level()
+  {
+    const std::string section = "Fluid/Linear solver";
+    check_input(!params.q1_iso_preconditioner,
+                section,
+                "Preconditioner",
+                "'p-multigrid' builds its own coarse matrix; it needs "
+                "Fluid/Preconditioner matrix = Jacobian.");
+    check_input(!has_pin,
+                section,
+                "Preconditioner",
+                "'p-multigrid' does not support Fluid/Pressure constraint/"
+                "Type = point (a pressure level fixed by no boundary); use "
+                "ilu or amg.");
+    check_input(params.degree > 1,
+                section,
+                "Preconditioner",
+                "'p-multigrid' needs Fluid/Degree >= 2 (its coarse level is "
+                "Q1).");
+    coarse_level = std::make_unique<FluidCoarseLevel<dim>>(
+      params, *geometry.step, dofs, const_bcs, context.constants);
+    coarse_level->setup(
+      [this](const dealii::DoFHandler<dim> &dh,
+             const dealii::IndexSet &,
+             dealii::AffineConstraints<double> &c) {
+        add_update_constraints(c, dh);
+      },
+      zero_constraints);
+    TwoLevelPreconditioner::Levels levels;
+    auto                          *coarse = coarse_level.get();
+    levels.restrict_to_coarse = [coarse](auto &dst, const auto &src) {
+      coarse->restrict_to_coarse(dst, src);
+    };
+    levels.prolongate = [coarse](auto &dst, const auto &src) {
+      coarse->prolongate(dst, src);
+    };
+    levels.diagonal = [this](auto &diagonal) {
+      matrix_free_vms->compute_diagonal(diagonal);
+    };
+    levels.fine_owned   = owned;
+    levels.coarse_owned = coarse->locally_owned();
+    levels.comm         = context.mpi_communicator;
+    solver.set_two_level(levels, coarse->constant_modes());
   }
 
 
@@ -119,6 +175,19 @@ namespace valvefsi
     // The current iterate's fields are in place (compute_fields ran in
     // set_iterate); the Newton residual must survive: assemble into a
     // separate vector.
+    if (coarse_level != nullptr)
+      {
+        dealii::TimerOutput::Scope            scope(context.timer,
+                                         "fluid: assemble Jacobian");
+        dealii::Timer                         timer;
+        typename FluidAssembler<dim>::Fields  fields;
+        typename FluidAssembler<dim>::Options options;
+        assembly_inputs(step, fields, options);
+        const auto &matrix = coarse_level->assemble_jacobian(fields, options);
+        ++n_jacobians;
+        assembly_time += timer.wall_time();
+        return matrix;
+      }
     std::swap(residual, preconditioner_residual);
     assemble_matrix = true;
     assemble_residual(step, true);
@@ -270,25 +339,39 @@ namespace valvefsi
   {
     // Hanging nodes, homogeneous strong velocities, slip, the wall's zero
     // lines and the pressure pin: the constraints of every Newton update.
-    const dealii::FEValuesExtractors::Vector velocities(0);
     zero_constraints.clear();
     zero_constraints.reinit(relevant);
     zero_constraints.merge(hanging);
-    for (const auto &b : bcs)
-      if (b.second->strong_velocity() != nullptr)
-        dealii::VectorTools::interpolate_boundary_values(
-          *geometry.reference,
-          dofs,
-          b.first,
-          dealii::Functions::ZeroFunction<dim>(dim + 1),
-          zero_constraints,
-          fe.component_mask(velocities));
-    add_slip_constraints(zero_constraints);
+    add_update_constraints(zero_constraints, dofs);
     add_wall_constraints(zero_constraints);
     if (has_pin && relevant.is_element(pinned_dof) &&
         !zero_constraints.is_constrained(pinned_dof))
       zero_constraints.add_line(pinned_dof);
     zero_constraints.close();
+  }
+
+
+
+  template <int dim>
+  void
+  FluidSolver<dim>::add_update_constraints(
+    dealii::AffineConstraints<double> &constraints,
+    const dealii::DoFHandler<dim>     &dof_handler) const
+  {
+    if (&dof_handler != &dofs)
+      dealii::DoFTools::make_hanging_node_constraints(dof_handler, constraints);
+    dealii::ComponentMask velocities(dim + 1, true);
+    velocities.set(dim, false);
+    for (const auto &b : bcs)
+      if (b.second->strong_velocity() != nullptr)
+        dealii::VectorTools::interpolate_boundary_values(
+          *geometry.reference,
+          dof_handler,
+          b.first,
+          dealii::Functions::ZeroFunction<dim>(dim + 1),
+          constraints,
+          velocities);
+    add_slip_constraints(constraints, dof_handler);
   }
 
 
@@ -305,14 +388,16 @@ namespace valvefsi
     const auto groups = preconditioner_assembler != nullptr ?
                           preconditioner_assembler->coupled_dof_groups() :
                           std::vector<std::vector<unsigned int>>();
-    reinit_distributed_matrix(jacobian,
-                              dofs,
-                              zero_constraints,
-                              false,
-                              owned,
-                              relevant,
-                              comm,
-                              groups.empty() ? nullptr : &groups);
+    // (p-multigrid: no Q_k matrix at all; the coarse level has its own)
+    if (!multigrid())
+      reinit_distributed_matrix(jacobian,
+                                dofs,
+                                zero_constraints,
+                                false,
+                                owned,
+                                relevant,
+                                comm,
+                                groups.empty() ? nullptr : &groups);
     reinit_owned_vectors({&iterate,
                           &old_solution,
                           &old_rate,
@@ -430,7 +515,7 @@ namespace valvefsi
                 nonzero_constraints.set_inhomogeneity(v.first, v.second);
               }
         }
-    add_slip_constraints(nonzero_constraints);
+    add_slip_constraints(nonzero_constraints, dofs);
     add_wall_constraints(nonzero_constraints);
     // (the pressure pin is not in these constraints: set_pin() sets its value)
     nonzero_constraints.close();
@@ -459,7 +544,8 @@ namespace valvefsi
   template <int dim>
   void
   FluidSolver<dim>::add_slip_constraints(
-    dealii::AffineConstraints<double> &constraints) const
+    dealii::AffineConstraints<double> &constraints,
+    const dealii::DoFHandler<dim>     &dof_handler) const
   {
     std::set<dealii::types::boundary_id> slip;
     for (const auto &b : bcs)
@@ -471,7 +557,7 @@ namespace valvefsi
                   wall->boundary_data().slide.end());
     if (!slip.empty())
       dealii::VectorTools::compute_no_normal_flux_constraints(
-        dofs, 0, slip, constraints, *geometry.reference);
+        dof_handler, 0, slip, constraints, *geometry.reference);
     std::set<dealii::types::boundary_id> tangential;
     for (const auto &b : bcs)
       if (b.second->zero_tangential_velocity())
@@ -484,7 +570,12 @@ namespace valvefsi
         for (const auto id : tangential)
           functions[id] = &zero;
         dealii::VectorTools::compute_nonzero_tangential_flux_constraints(
-          dofs, 0, tangential, functions, constraints, *geometry.reference);
+          dof_handler,
+          0,
+          tangential,
+          functions,
+          constraints,
+          *geometry.reference);
       }
   }
 
@@ -773,36 +864,13 @@ namespace valvefsi
 
 
   template <int dim>
-  double
-  FluidSolver<dim>::assemble_residual(const TimeStepInfo *step,
-                                      const bool          with_matrix)
+  void
+  FluidSolver<dim>::assembly_inputs(
+    const TimeStepInfo                    *step,
+    typename FluidAssembler<dim>::Fields  &fields,
+    typename FluidAssembler<dim>::Options &options)
   {
-    // (matrix-free: the residual's cell terms are the matrix-free
-    // evaluation's, which stores their linearization; the matrix is
-    // assembled only for the preconditioner, when
-    // jacobian_for_preconditioner() sets assemble_matrix, with the
-    // element loop's residual)
-    const bool matrix =
-      with_matrix && (matrix_free_vms == nullptr || assemble_matrix);
-    dealii::TimerOutput::Scope            scope(context.timer,
-                                     matrix ? "fluid: assemble Jacobian" :
-                                                         "fluid: assemble residual");
-    dealii::Timer                         timer;
-    typename FluidAssembler<dim>::Fields  fields;
-    typename FluidAssembler<dim>::Options options;
-    fields.state   = &state_ghosted;
-    options.matrix = matrix;
-    const bool preconditioner_only =
-      matrix && preconditioner_assembler != nullptr;
-    if (matrix_free_vms != nullptr && !matrix)
-      {
-        // (its geometry follows the mesh in update_mesh_velocity())
-        Assert(geometry.kinematics == nullptr ||
-                 geometry.kinematics->version() == mesh_version,
-               dealii::ExcInternalError());
-        options.matrix_free = matrix_free_vms.get();
-      }
-    update_flow_rates(step, with_matrix);
+    fields.state = &state_ghosted;
     if (step != nullptr && geometry.kinematics != nullptr)
       fields.mesh_velocity = &mesh_velocity_step;
     if (step != nullptr)
@@ -829,6 +897,41 @@ namespace valvefsi
     for (auto &b : bcs)
       if (b.second->has_face_terms())
         b.second->set_time(options.time);
+  }
+
+
+
+  template <int dim>
+  double
+  FluidSolver<dim>::assemble_residual(const TimeStepInfo *step,
+                                      const bool          with_matrix)
+  {
+    // (matrix-free: the residual's cell terms are the matrix-free
+    // evaluation's, which stores their linearization; the matrix is
+    // assembled only for the preconditioner, when
+    // jacobian_for_preconditioner() sets assemble_matrix, with the
+    // element loop's residual)
+    const bool matrix =
+      with_matrix && (matrix_free_vms == nullptr || assemble_matrix);
+    dealii::TimerOutput::Scope            scope(context.timer,
+                                     matrix ? "fluid: assemble Jacobian" :
+                                                         "fluid: assemble residual");
+    dealii::Timer                         timer;
+    typename FluidAssembler<dim>::Fields  fields;
+    typename FluidAssembler<dim>::Options options;
+    const bool                            preconditioner_only =
+      matrix && preconditioner_assembler != nullptr;
+    update_flow_rates(step, with_matrix);
+    assembly_inputs(step, fields, options);
+    options.matrix = matrix;
+    if (matrix_free_vms != nullptr && !matrix)
+      {
+        // (its geometry follows the mesh in update_mesh_velocity())
+        Assert(geometry.kinematics == nullptr ||
+                 geometry.kinematics->version() == mesh_version,
+               dealii::ExcInternalError());
+        options.matrix_free = matrix_free_vms.get();
+      }
     (preconditioner_only ? *preconditioner_assembler : *fluid_assembler)
       .assemble(fields,
                 options,

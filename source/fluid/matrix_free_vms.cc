@@ -98,6 +98,41 @@ namespace valvefsi
       velocity.distribute_local_to_global(dst);
       pressure.distribute_local_to_global(dst);
     }
+
+    /// The linearized fluxes of the evaluated variation at every point of
+    /// a batch (@p first: the cells' first points in @p lin), submitted.
+    template <int dim>
+    void
+    linearized_points(VelocityEvaluation<dim>                &velocity,
+                      PressureEvaluation<dim>                &pressure,
+                      const VmsLinearization<dim>            &lin,
+                      const VmsKernel<dim>                   &kernel,
+                      const std::array<std::size_t, n_lanes> &first,
+                      const unsigned int                      n_cells)
+    {
+      for (unsigned int q = 0; q < lin.n_q; ++q)
+        {
+          const auto u  = velocity.get_value(q);
+          const auto gu = velocity.get_gradient(q);
+          const auto hu = velocity.get_hessian(q);
+          const auto p  = pressure.get_value(q);
+          const auto gp = pressure.get_gradient(q);
+
+          PointFluxes<dim> out;
+          for (unsigned int l = 0; l < n_cells; ++l)
+            {
+              VmsPointVariation<dim> d;
+              velocity_lane(u, gu, hu, l, d.du, d.grad_du, d.visc);
+              for (unsigned int i = 0; i < dim; ++i)
+                d.grad_dp[i] = gp[i][l];
+              d.dp = p[l];
+              VmsFluxVariation<dim> dfl;
+              kernel.linearized_fluxes(lin.points[first[l] + q], d, dfl);
+              out.set_lane(l, dfl.dA, dfl.dB, dfl.dC, dfl.dvp);
+            }
+          out.submit(velocity, pressure, q);
+        }
+    }
   } // namespace
 
 
@@ -379,8 +414,7 @@ namespace valvefsi
     PressureEvaluation<dim> pressure(data, 0, 0, dim);
     const auto             &lin = linearization;
     const VmsKernel<dim>    kernel(lin.coefficients);
-    const unsigned int      n_q = lin.n_q;
-    Assert(velocity.n_q_points == n_q, dealii::ExcInternalError());
+    Assert(velocity.n_q_points == lin.n_q, dealii::ExcInternalError());
 
     for (unsigned int batch = range.first; batch < range.second; ++batch)
       {
@@ -394,31 +428,80 @@ namespace valvefsi
           data.n_active_entries_per_cell_batch(batch);
         const auto first = first_points(batch);
         for (unsigned int l = 0; l < n_cells; ++l)
-          Assert(lin.fluid_cell[first[l] / n_q], dealii::ExcInternalError());
+          Assert(lin.fluid_cell[first[l] / lin.n_q],
+                 dealii::ExcInternalError());
 
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            const auto u  = velocity.get_value(q);
-            const auto gu = velocity.get_gradient(q);
-            const auto hu = velocity.get_hessian(q);
-            const auto p  = pressure.get_value(q);
-            const auto gp = pressure.get_gradient(q);
-
-            PointFluxes<dim> out;
-            for (unsigned int l = 0; l < n_cells; ++l)
-              {
-                VmsPointVariation<dim> d;
-                velocity_lane(u, gu, hu, l, d.du, d.grad_du, d.visc);
-                for (unsigned int i = 0; i < dim; ++i)
-                  d.grad_dp[i] = gp[i][l];
-                d.dp = p[l];
-                VmsFluxVariation<dim> dfl;
-                kernel.linearized_fluxes(lin.points[first[l] + q], d, dfl);
-                out.set_lane(l, dfl.dA, dfl.dB, dfl.dC, dfl.dvp);
-              }
-            out.submit(velocity, pressure, q);
-          }
+        linearized_points(velocity, pressure, lin, kernel, first, n_cells);
         integrate_into(velocity, pressure, dst);
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  MatrixFreeVms<dim>::compute_diagonal(
+    dealii::TrilinosWrappers::MPI::Vector &diagonal) const
+  {
+    Assert(has_linearization(), dealii::ExcInternalError());
+    matrix_free.cell_loop(
+      &MatrixFreeVms<dim>::diagonal_cells, this, dst_mf, src_mf, true);
+    const unsigned int n = owned.n_elements();
+    Assert(diagonal.locally_owned_size() == n, dealii::ExcInternalError());
+    double *d = diagonal.begin();
+    for (unsigned int i = 0; i < n; ++i)
+      d[i] = dst_mf.local_element(i);
+    for (unsigned int c = 0; c < constrained.size(); ++c)
+      d[constrained[c]] = constrained_diagonal[c];
+  }
+
+
+
+  template <int dim>
+  void
+  MatrixFreeVms<dim>::diagonal_cells(
+    const dealii::MatrixFree<dim, double> &data,
+    Vector                                &dst,
+    const Vector &,
+    const std::pair<unsigned int, unsigned int> &range) const
+  {
+    VelocityEvaluation<dim>   velocity(data, 0, 0, 0);
+    PressureEvaluation<dim>   pressure(data, 0, 0, dim);
+    const VmsKernel<dim>      kernel(linearization.coefficients);
+    const unsigned int        nv = velocity.dofs_per_cell;
+    const unsigned int        np = pressure.dofs_per_cell;
+    dealii::AlignedVector<VA> diagonal(nv + np);
+
+    for (unsigned int batch = range.first; batch < range.second; ++batch)
+      {
+        velocity.reinit(batch);
+        pressure.reinit(batch);
+        const unsigned int n_cells =
+          data.n_active_entries_per_cell_batch(batch);
+        const auto first = first_points(batch);
+        for (unsigned int j = 0; j < nv + np; ++j)
+          {
+            VA *vu = velocity.begin_dof_values();
+            VA *vp = pressure.begin_dof_values();
+            for (unsigned int i = 0; i < nv; ++i)
+              vu[i] = i == j ? 1.0 : 0.0;
+            for (unsigned int i = 0; i < np; ++i)
+              vp[i] = nv + i == j ? 1.0 : 0.0;
+            velocity.evaluate(values | gradients | hessians);
+            pressure.evaluate(values | gradients);
+            linearized_points(
+              velocity, pressure, linearization, kernel, first, n_cells);
+            velocity.integrate(values | gradients);
+            pressure.integrate(values | gradients);
+            diagonal[j] = j < nv ? velocity.begin_dof_values()[j] :
+                                   pressure.begin_dof_values()[j - nv];
+          }
+        for (unsigned int i = 0; i < nv; ++i)
+          velocity.begin_dof_values()[i] = diagonal[i];
+        for (unsigned int i = 0; i < np; ++i)
+          pressure.begin_dof_values()[i] = diagonal[nv + i];
+        velocity.distribute_local_to_global(dst);
+        pressure.distribute_local_to_global(dst);
       }
   }
 

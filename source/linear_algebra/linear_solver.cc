@@ -26,7 +26,7 @@ namespace valvefsi
     prm.declare_entry(
       "Preconditioner",
       "auto",
-      Selection("auto|ilu|amg|lu|block"),
+      Selection("auto|ilu|amg|lu|block|p-multigrid"),
       "Preconditioner of GMRES on the component's monolithic matrix: 'auto' "
       "is 'amg' for transient and 'ilu' for steady problems, the same rule "
       "for every component (the fluid's monolithic AMG does not converge for "
@@ -37,7 +37,12 @@ namespace valvefsi
       "of the matrix it was built from, reused while it pays), 'block' "
       "(fluid: block upper-triangular, one AMG cycle on the velocity block "
       "and one on the SIMPLE Schur complement of the pressure, see "
-      "Block velocity preconditioner and Schur complement).");
+      "Block velocity preconditioner and Schur complement), 'p-multigrid' "
+      "(fluid with Jacobian operator = matrix-free: two levels, Chebyshev "
+      "smoothing with the matrix-free Q_k Jacobian and its diagonal, and one "
+      "AMG cycle, with the AMG entries, of the Q1 Jacobian on the same cells "
+      "for the coarse correction; no Q_k matrix is stored, see Chebyshev "
+      "degree).");
     prm.declare_entry("Relative tolerance",
                       "1e-4",
                       Double(0, 1),
@@ -126,6 +131,19 @@ namespace valvefsi
                       Selection("ILU|Gauss-Seidel|symmetric Gauss-Seidel|"
                                 "Jacobi|Chebyshev"),
                       "'block': ML smoother of the Schur complement's AMG.");
+    prm.declare_entry("Chebyshev degree",
+                      "2",
+                      Integer(1, 20),
+                      "'p-multigrid': degree of the Chebyshev smoother before "
+                      "and after the coarse correction (each application "
+                      "costs 2 x degree products with the operator).");
+    prm.declare_entry("Chebyshev smoothing range",
+                      "10",
+                      Double(1.01),
+                      "'p-multigrid': the smoother damps the eigenvalues of "
+                      "diag(A)^{-1} A between lambda_max / range and 1.2 "
+                      "lambda_max (lambda_max from 15 power iterations when "
+                      "the preconditioner is built).");
     prm.declare_entry(
       "Rebuild preconditioner",
       "adaptive",
@@ -151,7 +169,8 @@ namespace valvefsi
       {"ilu", Preconditioner::ilu},
       {"amg", Preconditioner::amg},
       {"lu", Preconditioner::lu},
-      {"block", Preconditioner::block}};
+      {"block", Preconditioner::block},
+      {"p-multigrid", Preconditioner::p_multigrid}};
     static const std::map<std::string, Rebuild> rebuilds = {
       {"always", Rebuild::always},
       {"every step", Rebuild::every_step},
@@ -182,6 +201,8 @@ namespace valvefsi
     block_velocity_ilu = prm.get("Block velocity preconditioner") == "ilu";
     compact_schur      = prm.get("Schur complement") == "compact SIMPLE";
     schur_smoother     = prm.get("Schur smoother");
+    chebyshev_degree   = prm.get_integer("Chebyshev degree");
+    chebyshev_range    = prm.get_double("Chebyshev smoothing range");
     rebuild            = rebuilds.at(prm.get("Rebuild preconditioner"));
     rebuild_iterations = prm.get_integer("Rebuild iterations");
     prm.leave_subsection();
@@ -215,6 +236,8 @@ namespace valvefsi
           return "lu";
         case Preconditioner::block:
           return "block";
+        case Preconditioner::p_multigrid:
+          return "p-multigrid";
       }
     return "?";
   }
@@ -410,9 +433,23 @@ namespace valvefsi
 
 
   void
+  LinearSolver::set_two_level(
+    const TwoLevelPreconditioner::Levels &levels_,
+    const std::vector<std::vector<bool>> &coarse_modes_)
+  {
+    levels       = levels_;
+    coarse_modes = coarse_modes_;
+    has_levels   = true;
+    multigrid.reset();
+  }
+
+
+
+  void
   LinearSolver::invalidate()
   {
     valid = false;
+    multigrid.reset();
     preconditioner.reset();
     block.reset();
     active = nullptr;
@@ -425,6 +462,7 @@ namespace valvefsi
   {
     dealii::Timer timer;
     ++n_setups;
+    multigrid.reset(); // (before the coarse preconditioner it points to)
     preconditioner.reset();
     Assert(params.preconditioner !=
              LinearSolverParameters::Preconditioner::automatic,
@@ -458,17 +496,28 @@ namespace valvefsi
         setup_time += timer.wall_time();
         return;
       }
+    const bool two_levels =
+      params.preconditioner == Preconditioner::p_multigrid;
+    AssertThrow(!two_levels || (has_levels && current_operator != nullptr),
+                dealii::ExcMessage(
+                  "Preconditioner 'p-multigrid' needs a coarse level; only "
+                  "the fluid with Jacobian operator = matrix-free has one "
+                  "(use ilu or amg)."));
     if (params.preconditioner == Preconditioner::ilu)
       {
         auto p = std::make_unique<dealii::TrilinosWrappers::PreconditionILU>();
         p->initialize(A, ilu_data(params));
         preconditioner = std::move(p);
       }
-    else if (params.preconditioner == Preconditioner::amg)
+    else if (params.preconditioner == Preconditioner::amg || two_levels)
       {
+        // (p-multigrid: A is its coarse level's matrix, Q1)
         auto p = std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
-        auto data = amg_data(params, higher_order, false, params.amg_smoother);
-        data.constant_modes = constant_modes;
+        auto data           = amg_data(params,
+                             higher_order && !two_levels,
+                             false,
+                             params.amg_smoother);
+        data.constant_modes = two_levels ? coarse_modes : constant_modes;
         initialize_amg(*p,
                        A.trilinos_matrix(),
                        data,
@@ -479,7 +528,19 @@ namespace valvefsi
       preconditioner =
         std::make_unique<PreconditionLU>(A, params.direct_solver);
     active = preconditioner.get();
-    valid  = true;
+    if (two_levels)
+      {
+        TwoLevelPreconditioner::AdditionalData smoothing;
+        smoothing.degree          = params.chebyshev_degree;
+        smoothing.smoothing_range = params.chebyshev_range;
+        multigrid                 = std::make_unique<TwoLevelPreconditioner>();
+        multigrid->initialize(*current_operator,
+                              levels,
+                              *preconditioner,
+                              smoothing);
+        active = multigrid.get();
+      }
+    valid = true;
     setup_time += timer.wall_time();
   }
 
@@ -612,7 +673,10 @@ namespace valvefsi
     const bool                                   new_step,
     const std::vector<LowRankTerm>              &low_rank)
   {
-    using Rebuild = LinearSolverParameters::Rebuild;
+    using Rebuild    = LinearSolverParameters::Rebuild;
+    current_operator = &A;
+    if (multigrid != nullptr)
+      multigrid->set_operator(A);
     bool rebuild =
       !valid || params.rebuild == Rebuild::always ||
       (params.rebuild == Rebuild::every_step && new_step) ||

@@ -206,6 +206,12 @@ namespace valvefsi
                 "Preconditioner",
                 "'block' splits a velocity-pressure system; the wall's "
                 "displacement system has one block (use ilu, amg or lu).");
+    check_input(linear.preconditioner !=
+                  LinearSolverParameters::Preconditioner::p_multigrid,
+                "Wall/Linear solver",
+                "Preconditioner",
+                "'p-multigrid' is the matrix-free fluid's; the wall's "
+                "displacement system is assembled (use ilu, amg or lu).");
     boundaries = BoundaryDisplacementParameters::parse_boundary_subsections(
       prm, names, boundary_choices());
     prm.leave_subsection();

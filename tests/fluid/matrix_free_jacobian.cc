@@ -8,8 +8,11 @@
 // matrix-free residual R_mf (the assembler with Options::matrix_free) and
 // the product J_mf x with its stored linearization for random x must meet
 // ||R_mf - R|| / ||R|| and ||J_mf x - J x|| / ||J x|| below 1e-12
-// (rounding: about 1e-15). Runs on any number of ranks
-// (mpi/matrix-free-jacobian-np2 runs it on two).
+// (rounding: about 1e-15). The diagonal that MatrixFreeVms computes cell by
+// cell (for the p-multigrid's smoother) must equal the assembled
+// Jacobian's to 1e-12 relative (max norm) on the same mesh without the
+// refined cell (at hanging nodes it is an approximation). Runs on any
+// number of ranks (mpi/matrix-free-jacobian-np2 runs it on two).
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/tria.h>
@@ -26,15 +29,22 @@
 #include <valvefsi/fluid/matrix_free_vms.h>
 #include <valvefsi/linear_algebra/trilinos_setup.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <iostream>
 #include <random>
 
 using namespace dealii;
 using namespace valvefsi;
 
+/// ||R_mf - R|| / ||R||, ||J_mf x - J x|| / ||J x|| and
+/// max |diag_mf - diag J| / max |diag J|.
 template <int dim>
-std::pair<double, double>
-matrix_free_error(const unsigned int degree, const bool steady)
+std::array<double, 3>
+matrix_free_error(const unsigned int degree,
+                  const bool         steady,
+                  const bool         hanging = true)
 {
   Triangulation<dim> serial;
   GridGenerator::subdivided_hyper_cube(serial, dim == 2 ? 4 : 2, 0, 1, true);
@@ -42,7 +52,7 @@ matrix_free_error(const unsigned int degree, const bool steady)
   parallel::distributed::Triangulation<dim> tria(MPI_COMM_WORLD);
   tria.copy_triangulation(serial);
   for (const auto &cell : tria.active_cell_iterators())
-    if (cell->is_locally_owned() && cell->center()[0] < 0.3 &&
+    if (hanging && cell->is_locally_owned() && cell->center()[0] < 0.3 &&
         cell->center()[1] < 0.3)
       cell->set_refine_flag();
   tria.execute_coarsening_and_refinement();
@@ -127,7 +137,20 @@ matrix_free_error(const unsigned int degree, const bool steady)
   J.vmult(Jx, x);
   mf.vmult(Mx, x);
   Mx -= Jx;
-  return {R_mf.l2_norm() / R.l2_norm(), Mx.l2_norm() / Jx.l2_norm()};
+  TrilinosWrappers::MPI::Vector diagonal(owned, MPI_COMM_WORLD);
+  mf.compute_diagonal(diagonal);
+  double max_diagonal = 0, max_difference = 0;
+  for (const auto i : owned)
+    {
+      max_diagonal = std::max(max_diagonal, std::abs(J.diag_element(i)));
+      max_difference =
+        std::max(max_difference, std::abs(diagonal[i] - J.diag_element(i)));
+    }
+  max_diagonal   = Utilities::MPI::max(max_diagonal, MPI_COMM_WORLD);
+  max_difference = Utilities::MPI::max(max_difference, MPI_COMM_WORLD);
+  return {{R_mf.l2_norm() / R.l2_norm(),
+           Mx.l2_norm() / Jx.l2_norm(),
+           max_difference / max_diagonal}};
 }
 
 int
@@ -140,16 +163,18 @@ main(int argc, char **argv)
       {
         const auto e2   = matrix_free_error<2>(degree, steady);
         const auto e3   = matrix_free_error<3>(degree, steady);
-        const bool pass = e2.first < 1e-12 && e3.first < 1e-12 &&
-                          e2.second < 1e-12 && e3.second < 1e-12;
+        const auto d2   = matrix_free_error<2>(degree, steady, false);
+        const auto d3   = matrix_free_error<3>(degree, steady, false);
+        const bool pass = e2[0] < 1e-12 && e3[0] < 1e-12 && e2[1] < 1e-12 &&
+                          e3[1] < 1e-12 && d2[2] < 1e-12 && d3[2] < 1e-12;
         ok = ok && pass;
         if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
           std::cout << (pass ? "PASS" : "FAIL") << " Q" << degree << " "
                     << (steady ? "steady   " : "transient")
-                    << "  ||R_mf - R|| / ||R||  2D " << e2.first << "  3D "
-                    << e3.first << "  ||J_mf x - J x|| / ||J x||  2D "
-                    << e2.second << "  3D " << e3.second
-                    << "  (tolerance 1e-12)" << std::endl;
+                    << "  ||R_mf - R|| / ||R||  2D " << e2[0] << "  3D "
+                    << e3[0] << "  ||J_mf x - J x|| / ||J x||  2D " << e2[1]
+                    << "  3D " << e3[1] << "  diagonal 2D " << d2[2] << "  3D "
+                    << d3[2] << "  (tolerance 1e-12)" << std::endl;
       }
   return ok ? 0 : 1;
 }

@@ -127,6 +127,9 @@ def main():
     p.add_argument("--max-jacobians", type=int, default=None,
                    help="also require at most this many fluid Jacobian "
                         "assemblies (run.json counters)")
+    p.add_argument("--max-gmres-per-newton", type=float, default=None,
+                   help="fail if the run needs more GMRES iterations per "
+                   "Newton step on average")
     p.add_argument("--print-initial-condition", action="store_true")
     a = p.parse_args()
 
@@ -169,6 +172,12 @@ def main():
                   % ("PASS" if 0 <= n_jac <= a.max_jacobians else "FAIL",
                      n_jac, a.max_jacobians))
             good = good and 0 <= n_jac <= a.max_jacobians
+        if a.max_gmres_per_newton is not None:
+            per = run["linear_iterations"] / max(1, run["nonlinear_iterations"])
+            print("%s %.1f GMRES iterations per Newton step, at most %.1f"
+                  % ("PASS" if per <= a.max_gmres_per_newton else "FAIL", per,
+                     a.max_gmres_per_newton))
+            good = good and per <= a.max_gmres_per_newton
         print("%s refinement %s: DoFs %d, steps %d, wall %.1f s, "
               "relative error Q %.3e, centreline velocity %.3e (tolerance %.2e)"
               % ("PASS" if good else "FAIL", level, run["dofs"]["total"],

@@ -16,6 +16,7 @@
 #include <valvefsi/coupling/conforming_wall.h>
 #include <valvefsi/coupling/mesh_kinematics.h>
 #include <valvefsi/fluid/boundary_condition.h>
+#include <valvefsi/fluid/coarse_level.h>
 #include <valvefsi/fluid/fluid_assembler.h>
 #include <valvefsi/fluid/fluid_parameters.h>
 #include <valvefsi/fluid/matrix_free_vms.h>
@@ -278,8 +279,32 @@ namespace valvefsi
     void
     make_constraints(const double time);
 
+    /// Slip and zero tangential velocity on @p dof_handler's unknowns
+    /// (the fluid's, or the p-multigrid coarse level's).
     void
-    add_slip_constraints(dealii::AffineConstraints<double> &constraints) const;
+    add_slip_constraints(dealii::AffineConstraints<double> &constraints,
+                         const dealii::DoFHandler<dim>     &dof_handler) const;
+
+    /// Hanging nodes, homogeneous strong velocities, slip: the Newton
+    /// update's constraints without the wall's and the pin.
+    void
+    add_update_constraints(dealii::AffineConstraints<double> &constraints,
+                           const dealii::DoFHandler<dim> &dof_handler) const;
+
+    /// Linear solver/Preconditioner = p-multigrid (with the matrix-free
+    /// operator): no Q_k matrix, the coarse level's instead.
+    bool
+    multigrid() const
+    {
+      return params.matrix_free && solver.two_level();
+    }
+
+    /// The fields and options of an assembly for @p step (nullptr:
+    /// steady) at the current iterate.
+    void
+    assembly_inputs(const TimeStepInfo                    *step,
+                    typename FluidAssembler<dim>::Fields  &fields,
+                    typename FluidAssembler<dim>::Options &options);
 
     /// Wall boundary conditions and the pressure unknowns of the wall.
     void
@@ -348,6 +373,9 @@ namespace valvefsi
     /// Preconditioner matrix = Q1 iso Q2: assembles the matrix the
     /// matrix-free Jacobian's preconditioner is built from
     std::unique_ptr<FluidAssembler<dim>> preconditioner_assembler;
+    /// Preconditioner = p-multigrid: the Q1 level (its matrix outlives
+    /// the AMG built from it, as the Jacobian below)
+    std::unique_ptr<FluidCoarseLevel<dim>> coarse_level;
     // The matrix must outlive the preconditioners built from it (ML's
     // Ifpack smoothers keep pointers into it): declared first, destroyed
     // last.
@@ -388,6 +416,10 @@ namespace valvefsi
     /// fluid cells on a fixed mesh, and set the operator up.
     void
     setup_matrix_free();
+
+    /// Preconditioner = p-multigrid: the Q1 level and the solver's levels.
+    void
+    setup_coarse_level();
 
     /// Matrix-free: assemble the Jacobian at the current iterate of
     /// @p step for the preconditioner (the Newton residual stays).

@@ -128,6 +128,15 @@ namespace valvefsi
     vmult(dealii::TrilinosWrappers::MPI::Vector       &dst,
           const dealii::TrilinosWrappers::MPI::Vector &src) const;
 
+    /**
+     * @p diagonal (owned entries) = the diagonal of the operator that
+     * vmult() applies, cell by cell (one product with each local unit
+     * vector, about as costly as dofs-per-cell products of vmult());
+     * constrained rows: the entries vmult() multiplies them with.
+     */
+    void
+    compute_diagonal(dealii::TrilinosWrappers::MPI::Vector &diagonal) const;
+
     /// Bytes of the MatrixFree data, the work vectors and the
     /// linearization.
     std::size_t
@@ -155,6 +164,12 @@ namespace valvefsi
                 Vector                                      &dst,
                 const Vector                                &src,
                 const std::pair<unsigned int, unsigned int> &range) const;
+
+    void
+    diagonal_cells(const dealii::MatrixFree<dim, double>       &data,
+                   Vector                                      &dst,
+                   const Vector                                &src,
+                   const std::pair<unsigned int, unsigned int> &range) const;
 
     /// The linearization's index of the first point of each cell of
     /// @p batch (active_cell_index * n_q).

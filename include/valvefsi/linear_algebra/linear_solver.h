@@ -9,6 +9,7 @@
 
 #include <valvefsi/linear_algebra/block_preconditioner.h>
 #include <valvefsi/linear_algebra/newton_problem.h>
+#include <valvefsi/linear_algebra/two_level_preconditioner.h>
 
 #include <functional>
 #include <memory>
@@ -37,7 +38,8 @@ namespace valvefsi
       ilu,
       amg,
       lu,
-      block ///< BlockTriangularPreconditioner (velocity, pressure)
+      block,      ///< BlockTriangularPreconditioner (velocity, pressure)
+      p_multigrid ///< TwoLevelPreconditioner (the component's coarse level)
     };
     enum class Rebuild
     {
@@ -70,6 +72,8 @@ namespace valvefsi
     bool         block_velocity_ilu  = true;
     bool         compact_schur       = true;
     std::string  schur_smoother      = "symmetric Gauss-Seidel";
+    unsigned int chebyshev_degree    = 2;
+    double       chebyshev_range     = 10;
     Rebuild      rebuild             = Rebuild::adaptive;
     unsigned int rebuild_iterations  = 50;
 
@@ -142,6 +146,25 @@ namespace valvefsi
     set_blocks(const dealii::IndexSet &owned,
                const dealii::IndexSet &second,
                const MPI_Comm          comm);
+
+    /**
+     * The levels of 'p-multigrid' (before the first solve): the transfer
+     * and diagonal of the component's fine operator and the constant modes
+     * of the coarse unknowns (for its AMG). With them, the matrix that
+     * solve() is given for the preconditioner is the coarse level's. A
+     * solver without them refuses 'p-multigrid'.
+     */
+    void
+    set_two_level(const TwoLevelPreconditioner::Levels &levels,
+                  const std::vector<std::vector<bool>> &coarse_modes);
+
+    /// Whether the preconditioner is the two-level one of set_two_level().
+    bool
+    two_level() const
+    {
+      return params.preconditioner ==
+             LinearSolverParameters::Preconditioner::p_multigrid;
+    }
 
     /// Forget the preconditioner (e.g. after the matrix pattern changed).
     void
@@ -236,9 +259,16 @@ namespace valvefsi
     dealii::IndexSet                                  block_owned, block_second;
     MPI_Comm block_comm = MPI_COMM_NULL;
     std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct;
-    bool                                                    valid = false;
-    unsigned int                                            last_iterations = 0;
-    bool                                                    last_failed = false;
+    /// 'p-multigrid': the levels, the coarse modes, the preconditioner
+    /// (whose coarse AMG is 'preconditioner') and the current operator
+    TwoLevelPreconditioner::Levels          levels;
+    bool                                    has_levels = false;
+    std::vector<std::vector<bool>>          coarse_modes;
+    std::unique_ptr<TwoLevelPreconditioner> multigrid;
+    const Operator                         *current_operator = nullptr;
+    bool                                    valid            = false;
+    unsigned int                            last_iterations  = 0;
+    bool                                    last_failed      = false;
     double relative_tolerance = 1e-4; ///< of the current solve
   };
 } // namespace valvefsi

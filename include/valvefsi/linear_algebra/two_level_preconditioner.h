@@ -1,0 +1,109 @@
+#ifndef valvefsi_linear_algebra_two_level_preconditioner_h
+#define valvefsi_linear_algebra_two_level_preconditioner_h
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <functional>
+
+namespace valvefsi
+{
+  /**
+   * A two-level preconditioner of an operator A that has no matrix (the
+   * matrix-free Q_k Jacobian), with a coarse space whose matrix is
+   * assembled (the Q1 equations on the same cells, a polynomial
+   * multigrid of two levels). One application to b is
+   *
+   *   x  = S(b, 0)                       pre-smoothing
+   *   x += P C^{-1} R (b - A x)          coarse correction
+   *   x  = S(b, x)                       post-smoothing
+   *
+   * with R, P the restriction and prolongation of the component, C^{-1}
+   * one application of a preconditioner of the coarse matrix (ML AMG) and
+   * S the Chebyshev iteration of the given degree on D^{-1} A (D the
+   * diagonal of A) for the interval [lambda / range, 1.2 lambda], lambda
+   * the largest eigenvalue of D^{-1} A estimated by power iteration when
+   * the preconditioner is built. The smoothers cost 2 x degree products
+   * with A, need no matrix and do not depend on the partition, so that
+   * only the coarse level's AMG does.
+   *
+   * It is linear in b (a fixed polynomial, a fixed coarse
+   * preconditioner), so plain GMRES applies.
+   */
+  class TwoLevelPreconditioner
+    : public dealii::TrilinosWrappers::PreconditionBase
+  {
+  public:
+    using Vector   = dealii::TrilinosWrappers::MPI::Vector;
+    using Operator = std::function<void(Vector &, const Vector &)>;
+
+    /// What the component provides: the transfer and the diagonal.
+    struct Levels
+    {
+      /// dst (coarse, owned) = R src (fine, owned)
+      Operator restrict_to_coarse;
+      /// dst (fine, owned) = P src (coarse, owned)
+      Operator prolongate;
+      /// dst (fine, owned) = diag(A) at the current linearization; rows
+      /// that A maps to themselves (constrained unknowns) may have any
+      /// positive entry
+      std::function<void(Vector &)> diagonal;
+      /// locally owned unknowns of the two levels
+      dealii::IndexSet fine_owned, coarse_owned;
+      MPI_Comm         comm = MPI_COMM_SELF;
+    };
+
+    struct AdditionalData
+    {
+      unsigned int degree           = 2;  ///< of each Chebyshev smoother
+      double       smoothing_range  = 10; ///< lambda_max / lambda_min
+      unsigned int power_iterations = 15;
+    };
+
+    /**
+     * Build from the operator @p fine (used here for the eigenvalue
+     * estimate and in vmult() until set_operator() changes it), the
+     * component's @p levels and @p coarse, a preconditioner built from
+     * the coarse matrix. @p levels and @p coarse must outlive this object
+     * or the next initialize().
+     */
+    void
+    initialize(const Operator                                   &fine,
+               const Levels                                     &levels,
+               const dealii::TrilinosWrappers::PreconditionBase &coarse,
+               const AdditionalData                             &data);
+
+    /// The operator of the current solve (the same linearization point as
+    /// the diagonal or a later one).
+    void
+    set_operator(const Operator &fine);
+
+    void
+    vmult(Vector &dst, const Vector &src) const override;
+
+    /// The estimate of the largest eigenvalue of D^{-1} A.
+    double
+    largest_eigenvalue() const
+    {
+      return lambda_max;
+    }
+
+  private:
+    /// x = S(b, x), @p zero_start: x is zero on entry.
+    void
+    smooth(Vector &x, const Vector &b, const bool zero_start) const;
+
+    const Operator                                   *op     = nullptr;
+    const Levels                                     *levels = nullptr;
+    const dealii::TrilinosWrappers::PreconditionBase *coarse = nullptr;
+    AdditionalData                                    data;
+    Vector                                            inverse_diagonal;
+    double                                            lambda_max = 1;
+    mutable Vector                                    r, d, t;
+    mutable Vector                                    rc, ec;
+  };
+} // namespace valvefsi
+
+#endif
