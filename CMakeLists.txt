@@ -53,6 +53,24 @@ target_include_directories(valvefsi_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 DEAL_II_SETUP_TARGET(valvefsi_lib)
 target_compile_options(valvefsi_lib PRIVATE -g0 -Wall -Wextra)
 
+# The matrix-free kernels (about 80 % of a matrix-free Q2 solve) are
+# compiled for the build machine's instruction set: Debian's deal.II is
+# built for generic x86-64 without SIMD lanes, and -O3 -march=native on
+# this one file shortens the Womersley GMRES phase by about 13 %
+# (doc/benchmarks/p-multigrid.md). Turn off for a binary that must run
+# on other CPUs than the build machine's.
+option(VALVEFSI_NATIVE_KERNELS
+  "Compile the matrix-free kernels with -O3 -march=native (Release)." ON)
+if(VALVEFSI_NATIVE_KERNELS AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-march=native" VALVEFSI_HAVE_MARCH_NATIVE)
+  if(VALVEFSI_HAVE_MARCH_NATIVE)
+    set_source_files_properties(
+      ${CMAKE_SOURCE_DIR}/source/fluid/matrix_free_vms.cc
+      PROPERTIES COMPILE_OPTIONS "-O3;-march=native")
+  endif()
+endif()
+
 add_executable(valvefsi ${CMAKE_SOURCE_DIR}/source/main.cc)
 target_link_libraries(valvefsi valvefsi_lib)
 DEAL_II_SETUP_TARGET(valvefsi)

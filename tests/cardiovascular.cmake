@@ -380,12 +380,12 @@ valvefsi_test(NAME mpi/womersley-q1-iso-q2-np2 LABEL quick NP 2 COMMAND
   --b-set "Fluid/Preconditioner matrix=Q1 iso Q2"
   --output-dir ${OUT}/womersley-q1-iso-q2-np2 --b-np 2 --all 1e-6
   --floor 1e-3)
-# Linear solver/Preconditioner = p-multigrid (no Q2 matrix: Chebyshev
-# smoothing with the matrix-free Q2 Jacobian, the AMG of the Q1 Jacobian on
-# the same cells for the coarse correction), one period at refinement 1:
-# the accuracy of the Q2 Jacobian's AMG (8.3e-4), one coarse assembly
-# (at most 2), and at most 15 GMRES iterations per Newton step (measured
-# 12.8; without the coarse correction 17.0); with hanging nodes on 2
+# Linear solver/Preconditioner = p-multigrid (no Q2 matrix: the AMG of the
+# Q1 Jacobian on the same cells for the coarse correction, then Chebyshev
+# smoothing of degree 3 with the matrix-free Q2 Jacobian), one period at
+# refinement 1: the accuracy of the Q2 Jacobian's AMG (8.3e-4), one coarse
+# assembly (at most 2), and at most 11 GMRES iterations per Newton step
+# (measured 8.2; without the coarse correction 21.6); with hanging nodes on 2
 # ranks, the functionals of the Q2 Jacobian's preconditioner on 1 rank to
 # 1e-6 (GMRES tolerance).
 valvefsi_test(NAME womersley/p-multigrid LABEL quick COMMAND
@@ -393,7 +393,7 @@ valvefsi_test(NAME womersley/p-multigrid LABEL quick COMMAND
   --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley-p-multigrid
   --refinements 1 --set "Fluid/Preconditioner matrix=Jacobian"
   --set "Fluid/Linear solver/Preconditioner=p-multigrid"
-  --tolerance 8.3e-4 --max-jacobians 2 --max-gmres-per-newton 15)
+  --tolerance 8.3e-4 --max-jacobians 2 --max-gmres-per-newton 11)
 valvefsi_test(NAME mpi/womersley-p-multigrid-np2 LABEL quick NP 2 COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/womersley.prm

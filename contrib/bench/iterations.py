@@ -27,7 +27,12 @@ SOLVERS = [
     ("AMG of the Q1 iso Q2 matrix (the scene's)", []),
     ("p-multigrid: Chebyshev 2 on the matrix-free Q2 Jacobian, AMG of Q1",
      ["Fluid/Preconditioner matrix=Jacobian",
-      "Fluid/Linear solver/Preconditioner=p-multigrid"]),
+      "Fluid/Linear solver/Preconditioner=p-multigrid",
+      # the schedule this page was measured with (before the default
+      # became post-smoothing only; see p-multigrid.md)
+      "Fluid/Linear solver/Chebyshev pre-smoothing degree=2",
+      "Fluid/Linear solver/Chebyshev degree=2",
+      "Fluid/Linear solver/Chebyshev second derivatives=true"]),
 ]
 
 

@@ -4,7 +4,11 @@ baseline) in the same invocation: the Womersley flow (Q2, 3D) at
 refinement 2 from the exact periodic state, on one and two ranks, with the
 scene's Newton tolerance; wall time, GMRES iterations, the phases of
 run.json, peak memory and the error against the analytic solution
-(tests/tools/womersley.py). Writes doc/benchmarks/p-multigrid.md.
+(tests/tools/womersley.py); for the p-multigrid, the smoothing schedules
+(before and after the coarse correction, or after it only) and the
+smoother's operator (the Jacobian, or the Jacobian without the second
+derivatives of the variation). Writes
+doc/benchmarks/p-multigrid.md.
 Options: --steps N (default 20), --refinement R (default 2)."""
 import os
 import sys
@@ -18,11 +22,20 @@ from womersley import exact_periodic_state  # noqa: E402
 
 PRM = os.path.join(bc.ROOT, "prm", "womersley.prm")
 DT = 0.0125
+PMG = ["Fluid/Preconditioner matrix=Jacobian", "Fluid/Linear solver/Preconditioner=p-multigrid"]
+CHEB = "Fluid/Linear solver/Chebyshev "
+EXACT = CHEB + "second derivatives=true"
 SOLVERS = [
     ("AMG of the Q1 iso Q2 matrix (the scene's; baseline)", []),
-    ("p-multigrid (Chebyshev 2 on the matrix-free Q2 Jacobian, AMG of Q1)",
-     ["Fluid/Preconditioner matrix=Jacobian",
-      "Fluid/Linear solver/Preconditioner=p-multigrid"]),
+    ("p-multigrid: Chebyshev 2, coarse AMG of Q1, Chebyshev 2; the Jacobian in the "
+     "smoother (the first schedule)",
+     PMG + [CHEB + "pre-smoothing degree=2", CHEB + "degree=2", EXACT]),
+    ("p-multigrid: coarse AMG of Q1, Chebyshev 3; the Jacobian in the smoother",
+     PMG + [EXACT]),
+    ("p-multigrid: coarse AMG of Q1, Chebyshev 3; the Jacobian without second "
+     "derivatives in the smoother (default)", PMG),
+    ("p-multigrid: coarse AMG of Q1, Chebyshev 4; without second derivatives",
+     PMG + [CHEB + "degree=4"]),
 ]
 PHASES = [("preconditioner setup [s]", "fluid preconditioner setup"),
           ("GMRES [s]", "fluid linear solve")]

@@ -160,6 +160,9 @@ namespace valvefsi
     levels.diagonal = [this](auto &diagonal) {
       matrix_free_vms->compute_diagonal(diagonal);
     };
+    levels.smoothing_operator = [this](auto &dst, const auto &src) {
+      matrix_free_vms->vmult_first_derivatives(dst, src);
+    };
     levels.fine_owned   = owned;
     levels.coarse_owned = coarse->locally_owned();
     levels.comm         = context.mpi_communicator;

@@ -14,18 +14,110 @@ namespace valvefsi
     using dealii::EvaluationFlags::hessians;
     using dealii::EvaluationFlags::values;
 
+    /**
+     * The velocity's FEEvaluation with the one second-derivative quantity
+     * the VMS residual needs, div(grad u + grad u^T) = lap u + grad div u,
+     * computed from the reference hessians and gradients without forming
+     * the real hessian tensor (which get_hessian() does, at about three
+     * times the operations).
+     */
     template <int dim>
-    using VelocityEvaluation = dealii::FEEvaluation<dim, -1, 0, dim, double>;
+    class VelocityEvaluation
+      : public dealii::FEEvaluation<dim, -1, 0, dim, double>
+    {
+    public:
+      using Base = dealii::FEEvaluation<dim, -1, 0, dim, double>;
+      using Base::Base;
+
+      /// lap u + grad div u at point @p q (after evaluate() with hessians).
+      dealii::Tensor<1, dim, VA>
+      viscous_term(const unsigned int q) const;
+    };
+
+    /// Position of the (d, e) entry in deal.II's symmetric storage: the
+    /// diagonal first, then (0,1), (0,2), (1,2).
+    template <int dim>
+    constexpr unsigned int
+    symmetric_index(const unsigned int d, const unsigned int e)
+    {
+      if (d == e)
+        return d;
+      const unsigned int a = d < e ? d : e, b = d < e ? e : d;
+      return dim == 2 ? 2 : (a == 0 ? 2 + b : 5);
+    }
+
+    template <int dim>
+    dealii::Tensor<1, dim, VA>
+    VelocityEvaluation<dim>::viscous_term(const unsigned int q) const
+    {
+      // With J the inverse transpose Jacobian, the real hessian of
+      // component c is J H_c J^T + sum_f j_f (dhat u_c)_f, with H_c and
+      // dhat u_c the reference hessian and gradient and j_f the derivatives
+      // of J (general cells only). Its traces:
+      //   lap u_i      = (J^T J) : H_i + (sum_k j_kk) . dhat u_i,
+      //   grad div u_i = sum_f J_if sum_k (H_k J^T)_fk + sum_k j_ik . dhat u_k.
+      using dealii::internal::MatrixFreeFunctions::affine;
+      using dealii::internal::MatrixFreeFunctions::general;
+      constexpr unsigned int hdim = dim * (dim + 1) / 2;
+      const std::size_t      nqp  = this->n_quadrature_points;
+      const auto &J = this->jacobian[this->cell_type <= affine ? 0 : q];
+      VA          H[dim][hdim];
+      for (unsigned int c = 0; c < dim; ++c)
+        for (unsigned int k = 0; k < hdim; ++k)
+          H[c][k] = this->hessians_quad[(c * hdim + k) * nqp + q];
+
+      VA M[hdim]; // J^T J in symmetric storage, off-diagonals doubled
+      for (unsigned int f = 0; f < dim; ++f)
+        for (unsigned int g = f; g < dim; ++g)
+          {
+            VA s = J[0][f] * J[0][g];
+            for (unsigned int d = 1; d < dim; ++d)
+              s += J[d][f] * J[d][g];
+            M[symmetric_index<dim>(f, g)] = f == g ? s : 2.0 * s;
+          }
+      VA T[dim]; // sum_k (H_k J^T)_fk
+      for (unsigned int f = 0; f < dim; ++f)
+        {
+          T[f] = 0.0;
+          for (unsigned int k = 0; k < dim; ++k)
+            for (unsigned int g = 0; g < dim; ++g)
+              T[f] += H[k][symmetric_index<dim>(f, g)] * J[k][g];
+        }
+      dealii::Tensor<1, dim, VA> out;
+      for (unsigned int i = 0; i < dim; ++i)
+        {
+          VA s = H[i][0] * M[0];
+          for (unsigned int k = 1; k < hdim; ++k)
+            s += H[i][k] * M[k];
+          for (unsigned int f = 0; f < dim; ++f)
+            s += J[i][f] * T[f];
+          out[i] = s;
+        }
+      if (this->cell_type == general)
+        {
+          const auto &jg = this->jacobian_gradients[q];
+          VA          g[dim][dim]; // reference gradients
+          for (unsigned int c = 0; c < dim; ++c)
+            for (unsigned int f = 0; f < dim; ++f)
+              g[c][f] = this->gradients_quad[(c * dim + f) * nqp + q];
+          for (unsigned int i = 0; i < dim; ++i)
+            for (unsigned int k = 0; k < dim; ++k)
+              for (unsigned int f = 0; f < dim; ++f)
+                out[i] += jg[k][f] * g[i][f] +
+                          jg[symmetric_index<dim>(i, k)][f] * g[k][f];
+        }
+      return out;
+    }
     template <int dim>
     using PressureEvaluation = dealii::FEEvaluation<dim, -1, 0, 1, double>;
 
     /// Lane @p l of a velocity (or its variation) at a point: value,
     /// gradient and div(grad u + grad u^T) = lap u + grad div u.
-    template <int dim, typename Value, typename Gradient, typename Hessian>
+    template <int dim, typename Value, typename Gradient>
     void
     velocity_lane(const Value            &u,
                   const Gradient         &gu,
-                  const Hessian          &hu,
+                  const Value            &vu,
                   const unsigned int      l,
                   dealii::Tensor<1, dim> &value,
                   dealii::Tensor<2, dim> &gradient,
@@ -33,15 +125,10 @@ namespace valvefsi
     {
       for (unsigned int i = 0; i < dim; ++i)
         {
-          value[i]   = u[i][l];
-          double lap = 0, grad_div = 0;
+          value[i] = u[i][l];
+          visc[i]  = vu[i][l];
           for (unsigned int k = 0; k < dim; ++k)
-            {
-              gradient[i][k] = gu[i][k][l];
-              lap += hu[i][k][k][l];
-              grad_div += hu[k][i][k][l];
-            }
-          visc[i] = lap + grad_div;
+            gradient[i][k] = gu[i][k][l];
         }
     }
 
@@ -101,7 +188,7 @@ namespace valvefsi
 
     /// The linearized fluxes of the evaluated variation at every point of
     /// a batch (@p first: the cells' first points in @p lin), submitted.
-    template <int dim>
+    template <int dim, bool second_derivatives = true>
     void
     linearized_points(VelocityEvaluation<dim>                &velocity,
                       PressureEvaluation<dim>                &pressure,
@@ -114,7 +201,8 @@ namespace valvefsi
         {
           const auto u  = velocity.get_value(q);
           const auto gu = velocity.get_gradient(q);
-          const auto hu = velocity.get_hessian(q);
+          const auto vu = second_derivatives ? velocity.viscous_term(q) :
+                                               dealii::Tensor<1, dim, VA>();
           const auto p  = pressure.get_value(q);
           const auto gp = pressure.get_gradient(q);
 
@@ -122,7 +210,7 @@ namespace valvefsi
           for (unsigned int l = 0; l < n_cells; ++l)
             {
               VmsPointVariation<dim> d;
-              velocity_lane(u, gu, hu, l, d.du, d.grad_du, d.visc);
+              velocity_lane(u, gu, vu, l, d.du, d.grad_du, d.visc);
               for (unsigned int i = 0; i < dim; ++i)
                 d.grad_dp[i] = gp[i][l];
               d.dp = p[l];
@@ -324,7 +412,7 @@ namespace valvefsi
           {
             const auto                 u   = velocity.get_value(q);
             const auto                 gu  = velocity.get_gradient(q);
-            const auto                 hu  = velocity.get_hessian(q);
+            const auto                 vu  = velocity.viscous_term(q);
             const auto                 p   = pressure.get_value(q);
             const auto                 gp  = pressure.get_gradient(q);
             const auto                 JiT = velocity.inverse_jacobian(q);
@@ -343,7 +431,7 @@ namespace valvefsi
                 VmsPointValues<dim> v;
                 VmsPointFluxes<dim> fl;
                 dealii::Point<dim>  xl;
-                velocity_lane(u, gu, hu, l, v.u, v.grad_u, v.visc);
+                velocity_lane(u, gu, vu, l, v.u, v.grad_u, v.visc);
                 for (unsigned int i = 0; i < dim; ++i)
                   {
                     xl[i]       = x[i][l];
@@ -385,14 +473,46 @@ namespace valvefsi
     dealii::TrilinosWrappers::MPI::Vector       &dst,
     const dealii::TrilinosWrappers::MPI::Vector &src) const
   {
+    apply(dst, src, true);
+  }
+
+
+
+  template <int dim>
+  void
+  MatrixFreeVms<dim>::vmult_first_derivatives(
+    dealii::TrilinosWrappers::MPI::Vector       &dst,
+    const dealii::TrilinosWrappers::MPI::Vector &src) const
+  {
+    apply(dst, src, false);
+  }
+
+
+
+  template <int dim>
+  void
+  MatrixFreeVms<dim>::apply(dealii::TrilinosWrappers::MPI::Vector       &dst,
+                            const dealii::TrilinosWrappers::MPI::Vector &src,
+                            const bool second_derivatives) const
+  {
     Assert(has_linearization(), dealii::ExcInternalError());
     const unsigned int n = owned.n_elements();
     Assert(src.locally_owned_size() == n, dealii::ExcInternalError());
     const double *s = src.begin();
     for (unsigned int i = 0; i < n; ++i)
       src_mf.local_element(i) = s[i];
-    matrix_free.cell_loop(
-      &MatrixFreeVms<dim>::apply_cells, this, dst_mf, src_mf, true);
+    if (second_derivatives)
+      matrix_free.cell_loop(&MatrixFreeVms<dim>::template apply_cells<true>,
+                            this,
+                            dst_mf,
+                            src_mf,
+                            true);
+    else
+      matrix_free.cell_loop(&MatrixFreeVms<dim>::template apply_cells<false>,
+                            this,
+                            dst_mf,
+                            src_mf,
+                            true);
     double *d = dst.begin();
     for (unsigned int i = 0; i < n; ++i)
       d[i] = dst_mf.local_element(i);
@@ -403,6 +523,7 @@ namespace valvefsi
 
 
   template <int dim>
+  template <bool second_derivatives>
   void
   MatrixFreeVms<dim>::apply_cells(
     const dealii::MatrixFree<dim, double>       &data,
@@ -422,7 +543,8 @@ namespace valvefsi
         pressure.reinit(batch);
         velocity.read_dof_values(src);
         pressure.read_dof_values(src);
-        velocity.evaluate(values | gradients | hessians);
+        velocity.evaluate(second_derivatives ? values | gradients | hessians :
+                                               values | gradients);
         pressure.evaluate(values | gradients);
         const unsigned int n_cells =
           data.n_active_entries_per_cell_batch(batch);
@@ -431,7 +553,8 @@ namespace valvefsi
           Assert(lin.fluid_cell[first[l] / lin.n_q],
                  dealii::ExcInternalError());
 
-        linearized_points(velocity, pressure, lin, kernel, first, n_cells);
+        linearized_points<dim, second_derivatives>(
+          velocity, pressure, lin, kernel, first, n_cells);
         integrate_into(velocity, pressure, dst);
       }
   }

@@ -132,11 +132,27 @@ namespace valvefsi
                                 "Jacobi|Chebyshev"),
                       "'block': ML smoother of the Schur complement's AMG.");
     prm.declare_entry("Chebyshev degree",
-                      "2",
+                      "3",
                       Integer(1, 20),
+                      "'p-multigrid': degree of the Chebyshev smoother after "
+                      "the coarse correction (degree products with the "
+                      "operator per application).");
+    prm.declare_entry("Chebyshev pre-smoothing degree",
+                      "0",
+                      Integer(0, 20),
                       "'p-multigrid': degree of the Chebyshev smoother before "
-                      "and after the coarse correction (each application "
-                      "costs 2 x degree products with the operator).");
+                      "the coarse correction (degree products with the "
+                      "operator per application; 0: none, the cycle starts "
+                      "with the coarse correction).");
+    prm.declare_entry("Chebyshev second derivatives",
+                      "false",
+                      Bool(),
+                      "'p-multigrid': the smoother's products include the "
+                      "second derivatives of the Jacobian's variation (the "
+                      "viscous term of the strong residual in the "
+                      "stabilization). Without them a product costs about a "
+                      "fifth less; the iterations are the same within 1 % "
+                      "on the Womersley flow (doc/benchmarks/p-multigrid.md).");
     prm.declare_entry("Chebyshev smoothing range",
                       "10",
                       Double(1.01),
@@ -202,6 +218,8 @@ namespace valvefsi
     compact_schur      = prm.get("Schur complement") == "compact SIMPLE";
     schur_smoother     = prm.get("Schur smoother");
     chebyshev_degree   = prm.get_integer("Chebyshev degree");
+    chebyshev_pre      = prm.get_integer("Chebyshev pre-smoothing degree");
+    chebyshev_exact    = prm.get_bool("Chebyshev second derivatives");
     chebyshev_range    = prm.get_double("Chebyshev smoothing range");
     rebuild            = rebuilds.at(prm.get("Rebuild preconditioner"));
     rebuild_iterations = prm.get_integer("Rebuild iterations");
@@ -532,6 +550,8 @@ namespace valvefsi
       {
         TwoLevelPreconditioner::AdditionalData smoothing;
         smoothing.degree          = params.chebyshev_degree;
+        smoothing.pre_degree      = params.chebyshev_pre;
+        smoothing.exact_smoothing = params.chebyshev_exact;
         smoothing.smoothing_range = params.chebyshev_range;
         multigrid                 = std::make_unique<TwoLevelPreconditioner>();
         multigrid->initialize(*current_operator,

@@ -39,7 +39,7 @@ namespace valvefsi
       d /= d.l2_norm();
       for (unsigned int it = 0; it < data.power_iterations; ++it)
         {
-          (*op)(t, d);
+          smoothing_operator()(t, d);
           t.scale(inverse_diagonal);
           lambda = t.l2_norm();
           AssertThrow(std::isfinite(lambda) && lambda > 0,
@@ -55,6 +55,16 @@ namespace valvefsi
 
 
 
+  const TwoLevelPreconditioner::Operator &
+  TwoLevelPreconditioner::smoothing_operator() const
+  {
+    return data.exact_smoothing || !levels->smoothing_operator ?
+             *op :
+             levels->smoothing_operator;
+  }
+
+
+
   void
   TwoLevelPreconditioner::set_operator(const Operator &fine)
   {
@@ -64,9 +74,10 @@ namespace valvefsi
 
 
   void
-  TwoLevelPreconditioner::smooth(Vector       &x,
-                                 const Vector &b,
-                                 const bool    zero_start) const
+  TwoLevelPreconditioner::smooth(Vector            &x,
+                                 const Vector      &b,
+                                 const unsigned int degree,
+                                 const bool         zero_start) const
   {
     // Chebyshev iteration for A x = b with the preconditioner D^{-1} on
     // [lambda_max / range, 1.2 lambda_max] (Saad, Iterative Methods for
@@ -78,11 +89,12 @@ namespace valvefsi
     const double sigma = theta / delta;
     double       rho   = 1.0 / sigma;
 
+    const Operator &A = smoothing_operator();
     if (zero_start)
       r = b;
     else
       {
-        (*op)(r, x);
+        A(r, x);
         r.sadd(-1.0, 1.0, b);
       }
     d = r;
@@ -92,9 +104,9 @@ namespace valvefsi
       x = d;
     else
       x += d;
-    for (unsigned int k = 1; k < data.degree; ++k)
+    for (unsigned int k = 1; k < degree; ++k)
       {
-        (*op)(r, x);
+        A(r, x);
         r.sadd(-1.0, 1.0, b);
         const double rho_new = 1.0 / (2.0 * sigma - rho);
         r.scale(inverse_diagonal);
@@ -111,13 +123,22 @@ namespace valvefsi
   {
     Assert(op != nullptr && levels != nullptr && coarse != nullptr,
            dealii::ExcInternalError());
-    smooth(dst, src, true);
-    (*op)(t, dst);
-    t.sadd(-1.0, 1.0, src);
-    levels->restrict_to_coarse(rc, t);
+    const bool pre = data.pre_degree > 0;
+    if (pre)
+      {
+        smooth(dst, src, data.pre_degree, true);
+        (*op)(t, dst);
+        t.sadd(-1.0, 1.0, src);
+      }
+    levels->restrict_to_coarse(rc, pre ? t : src);
     coarse->vmult(ec, rc);
-    levels->prolongate(t, ec);
-    dst += t;
-    smooth(dst, src, false);
+    if (pre)
+      {
+        levels->prolongate(t, ec);
+        dst += t;
+      }
+    else
+      levels->prolongate(dst, ec);
+    smooth(dst, src, data.degree, false);
   }
 } // namespace valvefsi

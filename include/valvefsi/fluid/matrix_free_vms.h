@@ -129,6 +129,17 @@ namespace valvefsi
           const dealii::TrilinosWrappers::MPI::Vector &src) const;
 
     /**
+     * dst = J' src, J' the Jacobian without the variation's second
+     * derivatives (the viscous term mu div(grad du + grad du^T) of the
+     * strong momentum residual in the stabilization): about a fifth
+     * cheaper than vmult(), for smoothers.
+     */
+    void
+    vmult_first_derivatives(
+      dealii::TrilinosWrappers::MPI::Vector       &dst,
+      const dealii::TrilinosWrappers::MPI::Vector &src) const;
+
+    /**
      * @p diagonal (owned entries) = the diagonal of the operator that
      * vmult() applies, cell by cell (one product with each local unit
      * vector, about as costly as dofs-per-cell products of vmult());
@@ -159,6 +170,13 @@ namespace valvefsi
                    const Vector                                &src,
                    const std::pair<unsigned int, unsigned int> &range);
 
+    /// vmult() (@p second_derivatives) or vmult_first_derivatives().
+    void
+    apply(dealii::TrilinosWrappers::MPI::Vector       &dst,
+          const dealii::TrilinosWrappers::MPI::Vector &src,
+          const bool second_derivatives) const;
+
+    template <bool second_derivatives>
     void
     apply_cells(const dealii::MatrixFree<dim, double>       &data,
                 Vector                                      &dst,

@@ -72,7 +72,9 @@ namespace valvefsi
     bool         block_velocity_ilu  = true;
     bool         compact_schur       = true;
     std::string  schur_smoother      = "symmetric Gauss-Seidel";
-    unsigned int chebyshev_degree    = 2;
+    unsigned int chebyshev_degree    = 3;
+    unsigned int chebyshev_pre       = 0;
+    bool         chebyshev_exact     = false;
     double       chebyshev_range     = 10;
     Rebuild      rebuild             = Rebuild::adaptive;
     unsigned int rebuild_iterations  = 50;

@@ -16,18 +16,21 @@ namespace valvefsi
    * assembled (the Q1 equations on the same cells, a polynomial
    * multigrid of two levels). One application to b is
    *
-   *   x  = S(b, 0)                       pre-smoothing
+   *   x  = S_pre(b, 0)                   pre-smoothing (optional)
    *   x += P C^{-1} R (b - A x)          coarse correction
-   *   x  = S(b, x)                       post-smoothing
+   *   x  = S_post(b, x)                  post-smoothing
    *
    * with R, P the restriction and prolongation of the component, C^{-1}
    * one application of a preconditioner of the coarse matrix (ML AMG) and
    * S the Chebyshev iteration of the given degree on D^{-1} A (D the
    * diagonal of A) for the interval [lambda / range, 1.2 lambda], lambda
    * the largest eigenvalue of D^{-1} A estimated by power iteration when
-   * the preconditioner is built. The smoothers cost 2 x degree products
-   * with A, need no matrix and do not depend on the partition, so that
-   * only the coarse level's AMG does.
+   * the preconditioner is built; S's products (and the estimate) may use
+   * a cheaper approximation of A that the component provides
+   * (Levels::smoothing_operator). Without pre-smoothing the cycle starts
+   * with x = P C^{-1} R b. An application costs pre_degree + degree
+   * products with A; the smoothers need no matrix and do not depend on
+   * the partition, so that only the coarse level's AMG does.
    *
    * It is linear in b (a fixed polynomial, a fixed coarse
    * preconditioner), so plain GMRES applies.
@@ -50,6 +53,9 @@ namespace valvefsi
       /// that A maps to themselves (constrained unknowns) may have any
       /// positive entry
       std::function<void(Vector &)> diagonal;
+      /// optional: a cheaper approximation of A for the smoothers'
+      /// products (empty: A)
+      Operator smoothing_operator;
       /// locally owned unknowns of the two levels
       dealii::IndexSet fine_owned, coarse_owned;
       MPI_Comm         comm = MPI_COMM_SELF;
@@ -57,7 +63,10 @@ namespace valvefsi
 
     struct AdditionalData
     {
-      unsigned int degree           = 2;  ///< of each Chebyshev smoother
+      unsigned int degree     = 3; ///< of the post-smoother (>= 1)
+      unsigned int pre_degree = 0; ///< of the pre-smoother (0: none)
+      /// smooth with A even where Levels::smoothing_operator is given
+      bool         exact_smoothing  = false;
       double       smoothing_range  = 10; ///< lambda_max / lambda_min
       unsigned int power_iterations = 15;
     };
@@ -91,9 +100,17 @@ namespace valvefsi
     }
 
   private:
-    /// x = S(b, x), @p zero_start: x is zero on entry.
+    /// x = S(b, x) with a Chebyshev polynomial of @p degree, @p zero_start:
+    /// x is zero on entry.
     void
-    smooth(Vector &x, const Vector &b, const bool zero_start) const;
+    smooth(Vector            &x,
+           const Vector      &b,
+           const unsigned int degree,
+           const bool         zero_start) const;
+
+    /// The operator of the smoothers' products.
+    const Operator &
+    smoothing_operator() const;
 
     const Operator                                   *op     = nullptr;
     const Levels                                     *levels = nullptr;
