@@ -56,9 +56,9 @@ target_compile_options(valvefsi_lib PRIVATE -g0 -Wall -Wextra)
 # The matrix-free kernels (about 80 % of a matrix-free Q2 solve) are
 # compiled for the build machine's instruction set: Debian's deal.II is
 # built for generic x86-64 without SIMD lanes, and -O3 -march=native on
-# this one file shortens the Womersley GMRES phase by about 13 %
-# (doc/benchmarks/p-multigrid.md). Turn off for a binary that must run
-# on other CPUs than the build machine's.
+# this one file shortened a Womersley GMRES phase by about 13 %
+# (doc/design.md, p-multigrid). Turn off for a binary that must run on
+# other CPUs than the build machine's.
 option(VALVEFSI_NATIVE_KERNELS
   "Compile the matrix-free kernels with -O3 -march=native (Release)." ON)
 if(VALVEFSI_NATIVE_KERNELS AND CMAKE_BUILD_TYPE STREQUAL "Release")

@@ -394,6 +394,18 @@ valvefsi_test(NAME womersley/p-multigrid LABEL quick COMMAND
   --refinements 1 --set "Fluid/Preconditioner matrix=Jacobian"
   --set "Fluid/Linear solver/Preconditioner=p-multigrid"
   --tolerance 8.3e-4 --max-jacobians 2 --max-gmres-per-newton 11)
+# The first schedule (Chebyshev 2 before and after the coarse correction,
+# smoothing with the full Jacobian): the same accuracy, at most 15 GMRES
+# iterations per Newton step (measured 12.2).
+valvefsi_test(NAME womersley/p-multigrid-pre-smoothing LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/womersley.py --exe ${EXE}
+  --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley-p-multigrid-pre
+  --refinements 1 --set "Fluid/Preconditioner matrix=Jacobian"
+  --set "Fluid/Linear solver/Preconditioner=p-multigrid"
+  --set "Fluid/Linear solver/Chebyshev pre-smoothing degree=2"
+  --set "Fluid/Linear solver/Chebyshev degree=2"
+  --set "Fluid/Linear solver/Chebyshev second derivatives=true"
+  --tolerance 8.3e-4 --max-jacobians 2 --max-gmres-per-newton 15)
 valvefsi_test(NAME mpi/womersley-p-multigrid-np2 LABEL quick NP 2 COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/womersley.prm
