@@ -41,7 +41,11 @@ valvefsi_golden(dfg-2d-3-coarse ${PRM}/dfg-2d-3.prm SET
 valvefsi_golden(beltrami-3d-q1-np2 ${TPRM}/beltrami-3d.prm NP 2 SET
   "Fluid/Degree=1" "Geometry/Global refinement=3")
 # 3D pipe, Womersley flow (Q2, traction inflow/outflow), 10 steps
-valvefsi_golden(womersley ${PRM}/womersley.prm SET "Time/End time=0.25")
+# (u and v at the centre are zero up to round-off, about 1e-11 of w: compared
+# at 1e-12 absolute, since a reordering of the viscous term's arithmetic
+# moves them by 1e-16)
+valvefsi_golden(womersley ${PRM}/womersley.prm SET "Time/End time=0.25"
+  ARGS --column-abs "u(centre):1e-12" --column-abs "v(centre):1e-12")
 # RCR outflow, coupled implicitly (3D pipe)
 valvefsi_golden(pipe-rcr ${TPRM}/pipe-outflow.prm SET "Time/End time=0.1")
 # resistance outflow

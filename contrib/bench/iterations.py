@@ -25,14 +25,9 @@ SOLVERS = [
     ("AMG of the Q1 iso Q2 matrix, Newton relative tolerance 1e-8",
      ["Fluid/Nonlinear solver/Relative tolerance=1e-8"]),
     ("AMG of the Q1 iso Q2 matrix (the scene's)", []),
-    ("p-multigrid: Chebyshev 2 on the matrix-free Q2 Jacobian, AMG of Q1",
+    ("p-multigrid: AMG of Q1, then Chebyshev 3 on the matrix-free Q2 Jacobian",
      ["Fluid/Preconditioner matrix=Jacobian",
-      "Fluid/Linear solver/Preconditioner=p-multigrid",
-      # the schedule this page was measured with (before the default
-      # became post-smoothing only; see p-multigrid.md)
-      "Fluid/Linear solver/Chebyshev pre-smoothing degree=2",
-      "Fluid/Linear solver/Chebyshev degree=2",
-      "Fluid/Linear solver/Chebyshev second derivatives=true"]),
+      "Fluid/Linear solver/Preconditioner=p-multigrid"]),
 ]
 
 

@@ -23,12 +23,7 @@ SOLVERS = [
     ("AMG of the Q1 iso Q2 matrix (the scene's; baseline)", []),
     ("p-multigrid: Chebyshev on the matrix-free Q2 Jacobian, AMG of the Q1 Jacobian",
      ["Fluid/Preconditioner matrix=Jacobian",
-      "Fluid/Linear solver/Preconditioner=p-multigrid",
-      # the schedule this page was measured with (before the default
-      # became post-smoothing only; see p-multigrid.md)
-      "Fluid/Linear solver/Chebyshev pre-smoothing degree=2",
-      "Fluid/Linear solver/Chebyshev degree=2",
-      "Fluid/Linear solver/Chebyshev second derivatives=true"]),
+      "Fluid/Linear solver/Preconditioner=p-multigrid"]),
 ]
 
 

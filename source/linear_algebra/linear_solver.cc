@@ -12,6 +12,47 @@
 
 namespace valvefsi
 {
+  namespace
+  {
+    /// The entries of the p-multigrid's Chebyshev smoother.
+    void
+    declare_chebyshev_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      prm.declare_entry("Chebyshev degree",
+                        "3",
+                        Integer(1, 20),
+                        "'p-multigrid': degree of the Chebyshev smoother after "
+                        "the coarse correction (degree products with the "
+                        "operator per application).");
+      prm.declare_entry(
+        "Chebyshev pre-smoothing degree",
+        "0",
+        Integer(0, 20),
+        "'p-multigrid': degree of the Chebyshev smoother before "
+        "the coarse correction (degree products with the "
+        "operator per application; 0: none, the cycle starts "
+        "with the coarse correction).");
+      prm.declare_entry(
+        "Chebyshev second derivatives",
+        "false",
+        Bool(),
+        "'p-multigrid': the smoother's products include the "
+        "second derivatives of the Jacobian's variation (the "
+        "viscous term of the strong residual in the "
+        "stabilization). Without them a product costs about a "
+        "fifth less; the iterations are the same within 1 % "
+        "on the Womersley flow (doc/benchmarks/p-multigrid.md).");
+      prm.declare_entry("Chebyshev smoothing range",
+                        "10",
+                        Double(1.01),
+                        "'p-multigrid': the smoother damps the eigenvalues of "
+                        "diag(A)^{-1} A between lambda_max / range and 1.2 "
+                        "lambda_max (lambda_max from 15 power iterations when "
+                        "the preconditioner is built).");
+    }
+  } // namespace
+
   void
   LinearSolverParameters::declare_parameters(dealii::ParameterHandler &prm,
                                              const std::string &default_solver)
@@ -131,35 +172,7 @@ namespace valvefsi
                       Selection("ILU|Gauss-Seidel|symmetric Gauss-Seidel|"
                                 "Jacobi|Chebyshev"),
                       "'block': ML smoother of the Schur complement's AMG.");
-    prm.declare_entry("Chebyshev degree",
-                      "3",
-                      Integer(1, 20),
-                      "'p-multigrid': degree of the Chebyshev smoother after "
-                      "the coarse correction (degree products with the "
-                      "operator per application).");
-    prm.declare_entry("Chebyshev pre-smoothing degree",
-                      "0",
-                      Integer(0, 20),
-                      "'p-multigrid': degree of the Chebyshev smoother before "
-                      "the coarse correction (degree products with the "
-                      "operator per application; 0: none, the cycle starts "
-                      "with the coarse correction).");
-    prm.declare_entry("Chebyshev second derivatives",
-                      "false",
-                      Bool(),
-                      "'p-multigrid': the smoother's products include the "
-                      "second derivatives of the Jacobian's variation (the "
-                      "viscous term of the strong residual in the "
-                      "stabilization). Without them a product costs about a "
-                      "fifth less; the iterations are the same within 1 % "
-                      "on the Womersley flow (doc/benchmarks/p-multigrid.md).");
-    prm.declare_entry("Chebyshev smoothing range",
-                      "10",
-                      Double(1.01),
-                      "'p-multigrid': the smoother damps the eigenvalues of "
-                      "diag(A)^{-1} A between lambda_max / range and 1.2 "
-                      "lambda_max (lambda_max from 15 power iterations when "
-                      "the preconditioner is built).");
+    declare_chebyshev_parameters(prm);
     prm.declare_entry(
       "Rebuild preconditioner",
       "adaptive",
