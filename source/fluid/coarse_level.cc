@@ -117,6 +117,9 @@ namespace valvefsi
                                         constraints);
     fine_work.reinit(fine.locally_owned_dofs(), comm);
     coarse_work.reinit(owned, comm);
+    owned_work.reinit(owned, comm);
+    const auto ids = dofs.get_triangulation().get_boundary_ids();
+    boundary_ids = std::set<dealii::types::boundary_id>(ids.begin(), ids.end());
   }
 
 
@@ -131,11 +134,8 @@ namespace valvefsi
       fine_work.local_element(k++) = fine_vector(i);
     coarse_work = 0;
     transfer.interpolate(coarse_work, fine_work);
-    TrilinosVector owned_values(owned, fine.get_communicator());
-    double        *c = owned_values.begin();
-    for (unsigned int i = 0; i < owned.n_elements(); ++i)
-      c[i] = coarse_work.local_element(i);
-    coarse = owned_values;
+    copy_owned(coarse_work.begin(), owned_work.begin(), coarse_work);
+    coarse = owned_work;
   }
 
 
@@ -161,12 +161,9 @@ namespace valvefsi
         coarse_fields.mesh_velocity = &mesh_velocity;
       }
     // the cell terms only (see the class documentation)
-    std::set<dealii::types::boundary_id> all;
-    for (const auto id : dofs.get_triangulation().get_boundary_ids())
-      all.insert(id);
     typename FluidAssembler<dim>::Options coarse_options = options;
     coarse_options.matrix                                = true;
-    coarse_options.skip_faces                            = &all;
+    coarse_options.skip_faces                            = &boundary_ids;
     coarse_options.matrix_free                           = nullptr;
     assembler->assemble(
       coarse_fields, coarse_options, constraints, &matrix, residual);

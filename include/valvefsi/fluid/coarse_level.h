@@ -16,6 +16,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 #include <vector>
 
 namespace valvefsi
@@ -123,6 +124,10 @@ namespace valvefsi
     TrilinosVector                               state, rate, mesh_velocity;
     dealii::MGTwoLevelTransfer<dim, Distributed> transfer;
     mutable Distributed                          fine_work, coarse_work;
+    /// owned Q1 values, before they are copied into a ghosted field
+    mutable TrilinosVector owned_work;
+    /// every boundary id of the mesh: the coarse matrix has no face terms
+    std::set<dealii::types::boundary_id> boundary_ids;
   };
 } // namespace valvefsi
 
