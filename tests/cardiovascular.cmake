@@ -406,6 +406,19 @@ valvefsi_test(NAME womersley/p-multigrid-pre-smoothing LABEL quick COMMAND
   --set "Fluid/Linear solver/Chebyshev degree=2"
   --set "Fluid/Linear solver/Chebyshev second derivatives=true"
   --tolerance 8.3e-4 --max-jacobians 2 --max-gmres-per-newton 15)
+# The coarse correction by up to 10 GMRES iterations on the Q1 matrix
+# (preconditioned by its AMG; flexible GMRES outside), at refinement 2 where
+# the AMG has more than one level: 4 steps from the exact periodic state, the
+# same accuracy, at most 18 GMRES iterations per Newton step (measured 16.5;
+# one AMG cycle instead needs 21.2).
+valvefsi_test(NAME womersley/p-multigrid-coarse-gmres LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/womersley.py --exe ${EXE}
+  --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley-p-multigrid-coarse
+  --refinements 2 --set "Time/Time step=0.0125" --set "Time/End time=0.05"
+  --set "Fluid/Preconditioner matrix=Jacobian"
+  --set "Fluid/Linear solver/Preconditioner=p-multigrid"
+  --set "Fluid/Linear solver/Coarse GMRES iterations=10"
+  --tolerance 1e-3 --max-gmres-per-newton 18)
 valvefsi_test(NAME mpi/womersley-p-multigrid-np2 LABEL quick NP 2 COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/womersley.prm
@@ -415,6 +428,17 @@ valvefsi_test(NAME mpi/womersley-p-multigrid-np2 LABEL quick NP 2 COMMAND
   --set "Fluid/Nonlinear solver/Relative tolerance=1e-8"
   --b-set "Fluid/Linear solver/Preconditioner=p-multigrid"
   --output-dir ${OUT}/womersley-p-multigrid-np2 --b-np 2 --all 1e-6
+  --floor 1e-3)
+valvefsi_test(NAME mpi/womersley-p-multigrid-coarse-gmres-np2 LABEL quick NP 2
+  COMMAND ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
+  --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/womersley.prm
+  --set "Fluid/Preconditioner matrix=Jacobian"
+  --set "Geometry/Local refinement/Boundaries=inflow"
+  --set "Geometry/Local refinement/Boundary steps=1"
+  --set "Fluid/Nonlinear solver/Relative tolerance=1e-8"
+  --b-set "Fluid/Linear solver/Preconditioner=p-multigrid"
+  --b-set "Fluid/Linear solver/Coarse GMRES iterations=10"
+  --output-dir ${OUT}/womersley-p-multigrid-coarse-np2 --b-np 2 --all 1e-6
   --floor 1e-3)
 valvefsi_test(NAME mpi/matrix-free-jacobian-np2 LABEL quick NP 2 COMMAND
   ${VALVEFSI_MPIEXEC} -np 2 $<TARGET_FILE:test_fluid_matrix_free_jacobian>)

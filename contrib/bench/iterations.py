@@ -28,6 +28,10 @@ SOLVERS = [
     ("p-multigrid: AMG of Q1, then Chebyshev 3 on the matrix-free Q2 Jacobian",
      ["Fluid/Preconditioner matrix=Jacobian",
       "Fluid/Linear solver/Preconditioner=p-multigrid"]),
+    ("p-multigrid with the coarse GMRES (at most 10 iterations to 1e-2, flexible GMRES)",
+     ["Fluid/Preconditioner matrix=Jacobian",
+      "Fluid/Linear solver/Preconditioner=p-multigrid",
+      "Fluid/Linear solver/Coarse GMRES iterations=10"]),
 ]
 
 
@@ -63,7 +67,8 @@ def main():
            "suffice, which raises the average per Newton iteration: the second row of "
            "each refinement has the same solver with Newton to 1e-8. The last row of "
            "each refinement: `Preconditioner = p-multigrid`, with the scene's Newton "
-           "tolerance. "
+           "tolerance, its coarse correction one AMG cycle (the default) or up to 10 "
+           "GMRES iterations preconditioned by it (`Coarse GMRES iterations = 10`). "
            "Error: max |Q - Q_exact| / max |Q_exact|."
            "\n\n" % (time.strftime("%Y-%m-%d"), bc.machine(), time.time() - t0, steps, DT))
     md += bc.table(["preconditioner", "refinement", "DoFs", "steps", "Newton",

@@ -24,6 +24,11 @@ SOLVERS = [
     ("p-multigrid: Chebyshev on the matrix-free Q2 Jacobian, AMG of the Q1 Jacobian",
      ["Fluid/Preconditioner matrix=Jacobian",
       "Fluid/Linear solver/Preconditioner=p-multigrid"]),
+    ("p-multigrid, coarse correction by GMRES (at most 10 iterations to 1e-2) with that "
+     "AMG; flexible GMRES",
+     ["Fluid/Preconditioner matrix=Jacobian",
+      "Fluid/Linear solver/Preconditioner=p-multigrid",
+      "Fluid/Linear solver/Coarse GMRES iterations=10"]),
 ]
 
 

@@ -5,9 +5,10 @@ refinement 2 from the exact periodic state, on one and two ranks, with the
 scene's Newton tolerance; wall time, GMRES iterations, the phases of
 run.json, peak memory and the error against the analytic solution
 (tests/tools/womersley.py); for the p-multigrid, the smoothing schedules
-(before and after the coarse correction, or after it only) and the
+(before and after the coarse correction, or after it only), the
 smoother's operator (the Jacobian, or the Jacobian without the second
-derivatives of the variation). Writes
+derivatives of the variation) and the coarse correction (one AMG cycle, or
+GMRES preconditioned by it). Writes
 doc/benchmarks/p-multigrid.md.
 Options: --steps N (default 20), --refinement R (default 2)."""
 import os
@@ -36,6 +37,9 @@ SOLVERS = [
      "derivatives in the smoother (default)", PMG),
     ("p-multigrid: coarse AMG of Q1, Chebyshev 4; without second derivatives",
      PMG + [CHEB + "degree=4"]),
+    ("p-multigrid: coarse GMRES (at most 10 iterations to 1e-2) with the AMG of Q1, "
+     "Chebyshev 3; without second derivatives; flexible GMRES",
+     PMG + ["Fluid/Linear solver/Coarse GMRES iterations=10"]),
 ]
 PHASES = [("preconditioner setup [s]", "fluid preconditioner setup"),
           ("GMRES [s]", "fluid linear solve")]

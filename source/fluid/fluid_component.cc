@@ -313,8 +313,13 @@ namespace valvefsi
   std::map<std::string, unsigned long long>
   FluidComponent<dim>::counters() const
   {
-    return {{"fluid preconditioner setups", solver->linear_solver().n_setups},
-            {"fluid Jacobian assemblies", solver->n_jacobian_assemblies()}};
+    std::map<std::string, unsigned long long> c = {
+      {"fluid preconditioner setups", solver->linear_solver().n_setups},
+      {"fluid Jacobian assemblies", solver->n_jacobian_assemblies()}};
+    // (only where there is one: p-multigrid with Coarse GMRES iterations)
+    if (const auto n = solver->linear_solver().coarse_iterations; n > 0)
+      c["fluid coarse GMRES iterations"] = n;
+    return c;
   }
 
 

@@ -43,6 +43,23 @@ namespace valvefsi
         "stabilization). Without them a product costs about a "
         "fifth less; the iterations are the same within 1 % "
         "on the Womersley flow (doc/benchmarks/p-multigrid.md).");
+      prm.declare_entry(
+        "Coarse GMRES iterations",
+        "0",
+        Integer(0, 1000),
+        "'p-multigrid': 0: the coarse correction is one cycle of the "
+        "coarse level's AMG (Q1 matrix); n > 0: at most n GMRES "
+        "iterations on the Q1 matrix preconditioned by that AMG, to "
+        "Coarse GMRES tolerance, and the outer solver is flexible GMRES. "
+        "On the Womersley flow 10 iterations take the outer iterations "
+        "from 19.1 to 11.5 per Newton step at 89k DoFs (3 to 10 % more "
+        "time) and from 31.0 to 14.2 at 2M DoFs (9 % less time; "
+        "doc/benchmarks/p-multigrid.md, large.md).");
+      prm.declare_entry("Coarse GMRES tolerance",
+                        "1e-2",
+                        Double(1e-12, 1),
+                        "'p-multigrid': residual reduction of the coarse "
+                        "GMRES (with Coarse GMRES iterations > 0).");
       prm.declare_entry("Chebyshev smoothing range",
                         "10",
                         Double(1.01),
@@ -233,6 +250,8 @@ namespace valvefsi
     chebyshev_degree   = prm.get_integer("Chebyshev degree");
     chebyshev_pre      = prm.get_integer("Chebyshev pre-smoothing degree");
     chebyshev_exact    = prm.get_bool("Chebyshev second derivatives");
+    coarse_iterations  = prm.get_integer("Coarse GMRES iterations");
+    coarse_tolerance   = prm.get_double("Coarse GMRES tolerance");
     chebyshev_range    = prm.get_double("Chebyshev smoothing range");
     rebuild            = rebuilds.at(prm.get("Rebuild preconditioner"));
     rebuild_iterations = prm.get_integer("Rebuild iterations");
@@ -562,15 +581,15 @@ namespace valvefsi
     if (two_levels)
       {
         TwoLevelPreconditioner::AdditionalData smoothing;
-        smoothing.degree          = params.chebyshev_degree;
-        smoothing.pre_degree      = params.chebyshev_pre;
-        smoothing.exact_smoothing = params.chebyshev_exact;
-        smoothing.smoothing_range = params.chebyshev_range;
-        multigrid                 = std::make_unique<TwoLevelPreconditioner>();
-        multigrid->initialize(*current_operator,
-                              levels,
-                              *preconditioner,
-                              smoothing);
+        smoothing.degree            = params.chebyshev_degree;
+        smoothing.pre_degree        = params.chebyshev_pre;
+        smoothing.exact_smoothing   = params.chebyshev_exact;
+        smoothing.smoothing_range   = params.chebyshev_range;
+        smoothing.coarse_iterations = params.coarse_iterations;
+        smoothing.coarse_tolerance  = params.coarse_tolerance;
+        multigrid = std::make_unique<TwoLevelPreconditioner>();
+        multigrid->initialize(
+          *current_operator, levels, *preconditioner, A, smoothing);
         active = multigrid.get();
       }
     valid = true;
@@ -603,22 +622,36 @@ namespace valvefsi
     dealii::Timer timer;
     const double  tol =
       std::max(params.absolute_tolerance, relative_tolerance * b.l2_norm());
+    using Vector = dealii::TrilinosWrappers::MPI::Vector;
     dealii::SolverControl control(max_iterations, tol, false, false);
-    dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>::AdditionalData
-      data(params.restart + 2, true);
-    dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector> gmres(control,
-                                                                     data);
+    // (a preconditioner that is not linear, the p-multigrid with a coarse
+    // GMRES, needs the flexible variant)
+    const bool flexible = multigrid != nullptr && active == multigrid.get() &&
+                          multigrid->variable();
+    dealii::SolverGMRES<Vector> gmres(
+      control,
+      dealii::SolverGMRES<Vector>::AdditionalData(params.restart + 2, true));
+    dealii::SolverFGMRES<Vector> fgmres(
+      control, dealii::SolverFGMRES<Vector>::AdditionalData(params.restart));
+    const auto solve = [&](const auto &op, const auto &prec) {
+      if (flexible)
+        fgmres.solve(op, x, b, prec);
+      else
+        gmres.solve(op, x, b, prec);
+    };
+    const unsigned int coarse_before =
+      flexible ? multigrid->coarse_iterations() : 0;
     x = 0;
     try
       {
         if (low_rank.empty())
-          gmres.solve(FunctionOperator{A}, x, b, *active);
+          solve(FunctionOperator{A}, *active);
         else
           {
             const LowRankOperator op{A, low_rank};
             const WoodburyInverse<dealii::TrilinosWrappers::PreconditionBase>
               prec(*active, low_rank);
-            gmres.solve(op, x, b, prec);
+            solve(op, prec);
           }
         result.converged = true;
       }
@@ -627,6 +660,8 @@ namespace valvefsi
         result.converged = false;
       }
     result.iterations = control.last_step();
+    if (flexible)
+      coarse_iterations += multigrid->coarse_iterations() - coarse_before;
     solve_time += timer.wall_time();
     return result;
   }

@@ -1,3 +1,6 @@
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+
 #include <valvefsi/linear_algebra/two_level_preconditioner.h>
 
 #include <cmath>
@@ -9,14 +12,18 @@ namespace valvefsi
     const Operator                                   &fine,
     const Levels                                     &levels_,
     const dealii::TrilinosWrappers::PreconditionBase &coarse_,
+    const dealii::TrilinosWrappers::SparseMatrix     &coarse_matrix_,
     const AdditionalData                             &data_)
   {
-    Assert(data_.degree >= 1 && data_.smoothing_range > 1,
+    Assert(data_.degree >= 1 && data_.smoothing_range > 1 &&
+             data_.coarse_tolerance > 0,
            dealii::ExcInternalError());
-    op     = &fine;
-    levels = &levels_;
-    coarse = &coarse_;
-    data   = data_;
+    op            = &fine;
+    levels        = &levels_;
+    coarse        = &coarse_;
+    coarse_matrix = &coarse_matrix_;
+    data          = data_;
+    coarse_steps  = 0;
     for (Vector *v : {&inverse_diagonal, &r, &d, &t})
       v->reinit(levels->fine_owned, levels->comm);
     for (Vector *v : {&rc, &ec})
@@ -119,6 +126,36 @@ namespace valvefsi
 
 
   void
+  TwoLevelPreconditioner::coarse_solve() const
+  {
+    if (data.coarse_iterations == 0)
+      {
+        coarse->vmult(ec, rc);
+        return;
+      }
+    // (the control's tolerance is absolute: relative to |rc| here)
+    dealii::SolverControl                       control(data.coarse_iterations,
+                                  data.coarse_tolerance * rc.l2_norm(),
+                                  false,
+                                  false);
+    dealii::SolverGMRES<Vector>::AdditionalData gmres_data(
+      data.coarse_iterations + 2, true);
+    dealii::SolverGMRES<Vector> gmres(control, gmres_data);
+    ec = 0;
+    try
+      {
+        gmres.solve(*coarse_matrix, ec, rc, *coarse);
+      }
+    catch (const dealii::SolverControl::NoConvergence &)
+      {
+        // the iterate after the last iteration is the coarse correction
+      }
+    coarse_steps += control.last_step();
+  }
+
+
+
+  void
   TwoLevelPreconditioner::vmult(Vector &dst, const Vector &src) const
   {
     Assert(op != nullptr && levels != nullptr && coarse != nullptr,
@@ -131,7 +168,7 @@ namespace valvefsi
         t.sadd(-1.0, 1.0, src);
       }
     levels->restrict_to_coarse(rc, pre ? t : src);
-    coarse->vmult(ec, rc);
+    coarse_solve();
     if (pre)
       {
         levels->prolongate(t, ec);

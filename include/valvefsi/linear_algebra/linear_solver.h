@@ -76,8 +76,11 @@ namespace valvefsi
     unsigned int chebyshev_pre       = 0;
     bool         chebyshev_exact     = false;
     double       chebyshev_range     = 10;
-    Rebuild      rebuild             = Rebuild::adaptive;
-    unsigned int rebuild_iterations  = 50;
+    /// p-multigrid: coarse GMRES (0: one AMG cycle) and its tolerance
+    unsigned int coarse_iterations  = 0;
+    double       coarse_tolerance   = 1e-2;
+    Rebuild      rebuild            = Rebuild::adaptive;
+    unsigned int rebuild_iterations = 50;
 
     /// @p default_solver: the default of Solver (gmres or direct).
     static void
@@ -226,6 +229,8 @@ namespace valvefsi
     double       setup_time = 0;
     double       solve_time = 0;
     unsigned int n_setups   = 0; ///< preconditioner (or factorization) builds
+    /// p-multigrid with a coarse GMRES: its iterations over all solves
+    unsigned long long coarse_iterations = 0;
 
   private:
     void

@@ -4,6 +4,7 @@
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <functional>
@@ -32,8 +33,14 @@ namespace valvefsi
    * products with A; the smoothers need no matrix and do not depend on
    * the partition, so that only the coarse level's AMG does.
    *
-   * It is linear in b (a fixed polynomial, a fixed coarse
-   * preconditioner), so plain GMRES applies.
+   * With AdditionalData::coarse_iterations = 0 it is linear in b (a
+   * fixed polynomial, a fixed coarse preconditioner), so plain GMRES
+   * applies. With coarse_iterations > 0, C^{-1} is instead up to that
+   * many GMRES iterations on the coarse matrix, preconditioned by the
+   * coarse preconditioner, to coarse_tolerance relative to |R r|: a
+   * closer coarse solve (its quality then does not fall with the mesh
+   * size the way one AMG cycle's does), but it depends on b, and the
+   * outer solver must be flexible (variable() says so).
    */
   class TwoLevelPreconditioner
     : public dealii::TrilinosWrappers::PreconditionBase
@@ -69,20 +76,40 @@ namespace valvefsi
       bool         exact_smoothing  = false;
       double       smoothing_range  = 10; ///< lambda_max / lambda_min
       unsigned int power_iterations = 15;
+      /// 0: C^{-1} is one application of the coarse preconditioner;
+      /// n > 0: at most n GMRES iterations on the coarse matrix
+      unsigned int coarse_iterations = 0;
+      /// relative residual reduction of the coarse GMRES
+      double coarse_tolerance = 1e-2;
     };
 
     /**
      * Build from the operator @p fine (used here for the eigenvalue
      * estimate and in vmult() until set_operator() changes it), the
      * component's @p levels and @p coarse, a preconditioner built from
-     * the coarse matrix. @p levels and @p coarse must outlive this object
-     * or the next initialize().
+     * the coarse matrix @p coarse_matrix (used only with
+     * AdditionalData::coarse_iterations > 0). @p levels, @p coarse and
+     * @p coarse_matrix must outlive this object or the next initialize().
      */
     void
     initialize(const Operator                                   &fine,
                const Levels                                     &levels,
                const dealii::TrilinosWrappers::PreconditionBase &coarse,
+               const dealii::TrilinosWrappers::SparseMatrix     &coarse_matrix,
                const AdditionalData                             &data);
+    /// Whether an application depends on its argument other than linearly
+    /// (the coarse GMRES): the outer Krylov method must then be flexible.
+    bool
+    variable() const
+    {
+      return data.coarse_iterations > 0;
+    }
+    /// Coarse GMRES iterations since initialize().
+    unsigned int
+    coarse_iterations() const
+    {
+      return coarse_steps;
+    }
 
     /// The operator of the current solve (the same linearization point as
     /// the diagonal or a later one).
@@ -108,13 +135,18 @@ namespace valvefsi
            const unsigned int degree,
            const bool         zero_start) const;
 
+    /// ec = C^{-1} rc
+    void
+    coarse_solve() const;
     /// The operator of the smoothers' products.
     const Operator &
     smoothing_operator() const;
 
-    const Operator                                   *op     = nullptr;
-    const Levels                                     *levels = nullptr;
-    const dealii::TrilinosWrappers::PreconditionBase *coarse = nullptr;
+    const Operator                                   *op            = nullptr;
+    const Levels                                     *levels        = nullptr;
+    const dealii::TrilinosWrappers::PreconditionBase *coarse        = nullptr;
+    const dealii::TrilinosWrappers::SparseMatrix     *coarse_matrix = nullptr;
+    mutable unsigned int                              coarse_steps  = 0;
     AdditionalData                                    data;
     Vector                                            inverse_diagonal;
     double                                            lambda_max = 1;
