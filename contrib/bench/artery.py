@@ -8,8 +8,10 @@ three refinements, with the fluid+wall system solved
 - by GMRES with 'auto' (the monolithic AMG for a transient scene),
 - by GMRES with the block preconditioner (velocity ILU; the wall's
   velocity is in the velocity block),
-- by GMRES with ILU(1) and ILU(3) (the scene's setting), and with the block
-  preconditioner on ILU(3),
+- by GMRES with ILU(1) and ILU(3) (the scene's setting before), and with
+  the block preconditioner on ILU(3),
+- by GMRES with ILU(1) on the diagonal scaled by 1.02 (ILU relative
+  threshold; the scene's setting),
 
 each for the first STEPS steps of systole from the same state, on one rank,
 with every coupling pass's Newton solve to 1e-8 of its first residual (the
@@ -18,9 +20,11 @@ every solver does the same nonlinear work as when this page was measured):
 status, Newton iterations per step, GMRES iterations per Newton step (and
 their growth per refinement), wall time per step, peak memory per DoF, and
 the difference of the outflow rate and of the wall displacement from the
-direct solve. ILU(3) and the block preconditioner on it run on all three
-levels, the others on the two coarser ones (they stagnate from refinement 1
-on).
+direct solve. The shifted ILU(1), ILU(3) and the block preconditioner on
+ILU(3) run on all three levels, the others on the two coarser ones (they
+stagnate from refinement 1 on). A fresh ILU that fails is rebuilt with a
+raised shift (doc/parameters.md, ILU relative threshold), which the
+unshifted ILU(1) rows show.
 
 Writes doc/benchmarks/artery.md.
 
@@ -40,12 +44,20 @@ NEWTON = ["Fluid/Nonlinear solver/Relative tolerance=1e-8",
           "Fluid/Nonlinear solver/Absolute tolerance=1e-6"]
 CONFIGS = {"direct (baseline)": [L + "Solver=direct"],
            "GMRES + auto (monolithic AMG)": G + [L + "Preconditioner=auto"],
-           "GMRES + block, velocity ILU": G + [L + "Preconditioner=block", L + "ILU fill=1"],
-           "GMRES + ilu": G + [L + "Preconditioner=ilu", L + "ILU fill=1"],
-           "GMRES + ilu, fill 3 (the scene's)": G + [L + "Preconditioner=ilu", L + "ILU fill=3"],
+           "GMRES + block, velocity ILU": G + [L + "Preconditioner=block", L + "ILU fill=1",
+                                               L + "ILU relative threshold=1"],
+           "GMRES + ilu": G + [L + "Preconditioner=ilu", L + "ILU fill=1",
+                               L + "ILU relative threshold=1"],
+           "GMRES + ilu, fill 3 (the scene's before)": G + [L + "Preconditioner=ilu",
+                                                            L + "ILU fill=3",
+                                                            L + "ILU relative threshold=1"],
+           "GMRES + ilu, relative threshold 1.02 (the scene's)": G + [
+               L + "Preconditioner=ilu", L + "ILU fill=1", L + "ILU relative threshold=1.02"],
            "GMRES + block, velocity ILU fill 3": G + [L + "Preconditioner=block",
-                                                      L + "ILU fill=3"]}
-ALL_LEVELS = ("direct (baseline)", "GMRES + ilu, fill 3 (the scene's)",
+                                                      L + "ILU fill=3",
+                                                      L + "ILU relative threshold=1"]}
+ALL_LEVELS = ("direct (baseline)", "GMRES + ilu, fill 3 (the scene's before)",
+              "GMRES + ilu, relative threshold 1.02 (the scene's)",
               "GMRES + block, velocity ILU fill 3")
 STEPS = 3
 TIMEOUT = 300  # seconds per run

@@ -2,25 +2,24 @@
 """One cardiac cycle of the 3D elastic artery with the scene's default
 solvers (prm/artery-lv-resistance.prm: Q1 lumen + conforming neo-Hookean
 wall, LV pressure inflow, resistance outflow, mesh motion following the
-wall; fluid+wall by GMRES with ILU(3)), at more than 200k DoFs
-(`Global refinement = 2` with 16 axial coarse cells instead of 8), with
-adaptive time steps (tolerance 1e-2, first step 1e-3, at most 1e-2), on one
-and (with --np2) on two ranks: time steps, rejected steps, Newton and GMRES iterations,
-preconditioner setups, wall time per step and per cycle, peak memory, and
-the outflow rate's maximum and cycle mean with np = 2 against np = 1.
+wall; fluid+wall by GMRES with ILU(1) on the diagonal scaled by 1.02), at
+more than 200k DoFs (`Global refinement = 2` with 16 axial coarse cells
+instead of 8), with adaptive time steps (tolerance 1e-2, first step 1e-3,
+at most 1e-2), on one and (with --np2) on two ranks: time steps, rejected
+steps, Newton and GMRES iterations, preconditioner setups and ILU shift
+increases, wall time per step and per cycle, peak memory, and the outflow
+rate's maximum and cycle mean with np = 2 against np = 1.
 
-Before it, the baseline in the same invocation: the Newton tolerance of
-each coupling pass, on the first 10 steps of systole (fixed dt = 1e-3) on
-the refinement-2 mesh and over one cycle at refinement 0 (adaptive steps as
-above): the default (relative 1e-8, absolute 1e-6, the scene's before),
-relative 1e-3 with absolute 1e-2 (the setting of the cycle rows) and
-relative 1e-3 with absolute 1e-6 (the scene's now).
+Before it, the baseline in the same invocation: the scene's solver before
+(ILU(3), unshifted) against the scene's now, on the first 10 steps of
+systole (fixed dt = 1e-3) on the refinement-2 mesh of 8 axial cells and
+over one cycle at refinement 0 (adaptive steps as above).
 
 Writes doc/benchmarks/artery-cycle.md.
 
   contrib/bench/artery_cycle [--reuse] [--np2]
       --reuse: read runs already in VALVEFSI_BENCH_DIR instead of repeating them
-      --np2:   also the cycle on two ranks (another hour or more)
+      --np2:   also the cycle on two ranks
 """
 import csv
 import json
@@ -32,19 +31,14 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bench_common as bc  # noqa: E402
 
 PRM = os.path.join(bc.ROOT, "prm", "artery-lv-resistance.prm")
-N = "Fluid/Nonlinear solver/"
-NEWTON = [("relative 1e-8, absolute 1e-6 (default; baseline)", "old",
-           [N + "Relative tolerance=1e-8", N + "Absolute tolerance=1e-6"]),
-          ("relative 1e-3, absolute 1e-2 (the cycle rows')", "new",
-           [N + "Relative tolerance=1e-3", N + "Absolute tolerance=1e-2"]),
-          ("relative 1e-3, absolute 1e-6 (the scene's)", "scene", [])]
+L = "Fluid/Linear solver/"
+SOLVERS = [("ILU(3), unshifted (the scene's before; baseline)", "ilu3",
+            [L + "ILU fill=3", L + "ILU relative threshold=1"]),
+           ("ILU(1), relative threshold 1.02 (the scene's)", "ilu1-shift", [])]
 WINDOW = ["Geometry/Global refinement=2", "Time/Time step=1e-3", "Time/End time=0.01"]
 ADAPTIVE = ["Time/End time=0.86", "Time/Time step=1e-3", "Time/Adaptive time step=true",
             "Time/Error tolerance=1e-2", "Time/Maximum time step=1e-2"]
-# (measured with absolute 1e-2 before the scene went back to 1e-6; the run
-# takes over an hour, so the page keeps that setting and says so)
-CYCLE = (["Geometry/Global refinement=2", "Geometry/Pipe/Axial cells=16"] + ADAPTIVE
-         + NEWTON[1][2])
+CYCLE = ["Geometry/Global refinement=2", "Geometry/Pipe/Axial cells=16"] + ADAPTIVE
 
 
 RUN_TIME = [0.0]  # wall time of the runs on this page, reused ones included
@@ -63,7 +57,7 @@ def run(tag, sets, np_=1):
 
 def main():
     window, coarse = [], []
-    for label, tag, sets in NEWTON:
+    for label, tag, sets in SOLVERS:
         info, rows = run("window-" + tag, WINDOW + sets)
         n, s = info["nonlinear_iterations"], info["steps"]
         last = rows[-1]
@@ -78,7 +72,7 @@ def main():
     for r in window:
         r.append("%.1e / %.1e" % (abs(r[8] / q0 - 1), abs(r[9] / u0 - 1)))
         r[8], r[9] = "%.7g" % r[8], "%.7g" % r[9]
-    for label, tag, sets in NEWTON:
+    for label, tag, sets in SOLVERS:
         info, rows = run("ref0-" + tag, ["Geometry/Global refinement=0"] + ADAPTIVE + sets)
         qmax, mean, balance = bc.outflow_summary(rows)
         s, n = info["steps"], info["nonlinear_iterations"]
@@ -94,7 +88,7 @@ def main():
 
     cycle, ref = [], None
     for np_ in (1, 2) if "--np2" in sys.argv else (1,):
-        info, rows = run("np%d" % np_, CYCLE, np_)
+        info, rows = run("ilu1-shift-np%d" % np_, CYCLE, np_)
         a = info.get("adaptive_time_step", {})
         qmax, mean, balance = bc.outflow_summary(rows)
         if ref is None:
@@ -107,7 +101,8 @@ def main():
                       a.get("rejected_steps", "-"),
                       "%.2g / %.2g" % (a["smallest_time_step"], a["largest_time_step"]) if a else "-",
                       "%.1f" % (n / s), "%.1f" % (info["linear_iterations"] / n),
-                      info["counters"].get("fluid preconditioner setups", "-"),
+                      "%s (%s)" % (info["counters"].get("fluid preconditioner setups", "-"),
+                                   info["counters"].get("fluid ILU shift increases", 0)),
                       "%.2f" % (info["wall_time"] / s), "%.0f" % info["wall_time"],
                       "%.1f" % (1024 * info["peak_memory_MB_total"] / dofs),
                       "%.6g (%+.1e)" % (qmax, qmax / ref[0] - 1),
@@ -117,38 +112,48 @@ def main():
     md = "# 3D elastic artery: one cardiac cycle with the default solvers\n\n"
     md += ("Generated by `contrib/bench/artery_cycle` on %s (%s); the runs take %.0f s "
            "in all. `prm/artery-lv-resistance.prm` with its default solvers (fluid+wall: "
-           "GMRES with ILU(3), one Newton system; mesh motion: CG with AMG), one run "
-           "each.\n\n" % (time.strftime("%Y-%m-%d"), bc.machine(), RUN_TIME[0]))
-    md += ("## Baseline in the same invocation: the Newton tolerance of each coupling pass\n\n"
-           "The first 10 steps of systole, dt = 1e-3, `Global refinement = 2`, one rank. "
-           "Per step: Newton iterations of all coupling passes, coupling passes; "
-           "GMRES per Newton step; the last column is relative to the first row "
-           "at the last step.\n\n")
-    md += bc.table(["Newton tolerance", "DoFs", "steps", "Newton / step", "GMRES / Newton",
+           "GMRES with ILU(1) on the diagonal scaled by 1.02, one Newton system; mesh "
+           "motion: CG with AMG), one run each.\n\n"
+           % (time.strftime("%Y-%m-%d"), bc.machine(), RUN_TIME[0]))
+    md += ("## Baseline in the same invocation: the scene's solver before\n\n"
+           "The first 10 steps of systole, dt = 1e-3, `Global refinement = 2` (8 axial "
+           "cells), one rank. Per step: Newton iterations of all coupling passes, "
+           "coupling passes; GMRES per Newton step; the last column is relative to the "
+           "first row at the last step.\n\n")
+    md += bc.table(["fluid+wall preconditioner", "DoFs", "steps", "Newton / step", "GMRES / Newton",
                     "passes / step", "ILU setup [s]", "wall [s]", "Q(outflow)", "u_x(mid)",
                     "ΔQ / Δu_x"], window)
     md += ("\nOne cycle at `Global refinement = 0` with the adaptive steps below; 'at the "
            "limit': steps whose coupling passes stopped at `Scene/Coupling/Iterations` "
            "without reaching the coupling tolerance. The outflow's maximum and mean are "
            "relative to the first row.\n\n")
-    md += bc.table(["Newton tolerance", "DoFs", "steps", "passes", "at the limit", "Newton",
+    md += bc.table(["fluid+wall preconditioner", "DoFs", "steps", "passes", "at the limit", "Newton",
                     "GMRES", "wall [s]", "Q_out max", "Q_out mean", "balance"], coarse)
     md += ("\n## One cycle (0.86 s) from rest at 80 mmHg\n\n"
            "`Global refinement = 2`, `Geometry/Pipe/Axial cells = 16`; `Time/Adaptive "
            "time step = true`, `Error tolerance = 1e-2`, first step 1e-3, `Maximum time "
-           "step = 1e-2`; Newton per coupling pass to relative 1e-3 and absolute 1e-2 (the "
-           "setting when this was measured; with it the slow diastolic steps run to the pass "
-           "limit, counted in brackets, which the scene's absolute 1e-6 avoids, see the "
-           "refinement-0 table). The outflow's maximum and mean are compared with np = 1 "
-           "(relative difference in brackets); 'balance' is max |Q_in + Q_out + dV/dt| / "
-           "max |dV/dt| over the steps.\n\n")
+           "step = 1e-2`; everything else the scene's (Newton per coupling pass to "
+           "relative 1e-3, absolute 1e-6). 'at the limit': steps whose coupling passes "
+           "stopped at the pass limit; 'ILU setups (shift increases)': factorizations, and "
+           "how many of them raised the diagonal factor after a failed one. The outflow's "
+           "maximum and mean are compared with np = 1 (relative difference in brackets); "
+           "'balance' is max |Q_in + Q_out + dV/dt| / max |dV/dt| over the steps.\n\n")
     md += bc.table(["np", "DoFs", "status", "steps", "passes / step (at the limit)", "rejected",
                     "dt min / max [s]",
-                    "Newton / step", "GMRES / Newton", "ILU setups", "wall / step [s]",
+                    "Newton / step", "GMRES / Newton", "ILU setups (shift increases)",
+                    "wall / step [s]",
                     "wall / cycle [s]", "peak memory [KB/DoF]", "Q_out max", "Q_out mean",
                     "balance"], cycle)
     if "--np2" not in sys.argv:
         md += "\nThe two-rank cycle was not run for this page (`--np2`).\n"
+    md += ("\nWhy the scene left ILU(3) (an earlier single run, not on this page): the "
+           "same cycle with ILU(3) unshifted reached step 138 (t = 0.456 s); "
+           "in step 139 the ILU rebuilt after a 54-iteration solve (above "
+           "`Rebuild iterations` = 50) took 41 s and gave a NaN at the first GMRES "
+           "iteration, again at half the step, and at a quarter GMRES ran to its limit "
+           "of 1,000 iterations (2 min 20 s per Newton step). An ILU of this system "
+           "meets pivots near zero; the shift keeps them away from it, and a failed "
+           "fresh ILU now raises it by itself (`ILU relative threshold`).\n")
     bc.write_doc("artery-cycle.md", md)
 
 

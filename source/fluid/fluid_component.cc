@@ -319,6 +319,9 @@ namespace valvefsi
     // (only where there is one: p-multigrid with Coarse GMRES iterations)
     if (const auto n = solver->linear_solver().coarse_iterations; n > 0)
       c["fluid coarse GMRES iterations"] = n;
+    // (only where a fresh ILU failed and was rebuilt with a larger shift)
+    if (const auto n = solver->linear_solver().n_shift_increases; n > 0)
+      c["fluid ILU shift increases"] = n;
     return c;
   }
 

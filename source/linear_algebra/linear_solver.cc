@@ -9,14 +9,16 @@
 #include <valvefsi/linear_algebra/trilinos_setup.h>
 
 #include <map>
+#include <sstream>
 
 namespace valvefsi
 {
   namespace
   {
-    /// The entries of the p-multigrid's Chebyshev smoother.
+    /// The entries of the p-multigrid: its Chebyshev smoother and its
+    /// coarse correction.
     void
-    declare_chebyshev_parameters(dealii::ParameterHandler &prm)
+    declare_p_multigrid_parameters(dealii::ParameterHandler &prm)
     {
       using namespace dealii::Patterns;
       prm.declare_entry("Chebyshev degree",
@@ -138,7 +140,15 @@ namespace valvefsi
     prm.declare_entry("ILU relative threshold",
                       "1",
                       Double(1),
-                      "Factor applied to the diagonal before factorization.");
+                      "Factor applied to the diagonal before factorization "
+                      "(a value slightly above 1, e.g. 1.02, keeps the "
+                      "pivots of an indefinite system away from zero). When "
+                      "a freshly built ILU fails (GMRES stagnates at "
+                      "Maximum iterations or meets a NaN), it is rebuilt "
+                      "with the factor raised to 1.02, 1.04, 1.08 (up to "
+                      "three times), and the raised factor stays for the "
+                      "rest of the run (run.json: fluid ILU shift "
+                      "increases).");
     prm.declare_entry("AMG smoother",
                       "ILU",
                       Selection("ILU|Gauss-Seidel|symmetric Gauss-Seidel|"
@@ -189,7 +199,7 @@ namespace valvefsi
                       Selection("ILU|Gauss-Seidel|symmetric Gauss-Seidel|"
                                 "Jacobi|Chebyshev"),
                       "'block': ML smoother of the Schur complement's AMG.");
-    declare_chebyshev_parameters(prm);
+    declare_p_multigrid_parameters(prm);
     prm.declare_entry(
       "Rebuild preconditioner",
       "adaptive",
@@ -317,15 +327,13 @@ namespace valvefsi
       return data;
     }
 
-    /// Ifpack ILU(k) settings of the .prm.
+    /// Ifpack ILU(k) settings of the .prm, with the diagonal factor
+    /// @p rthresh (ILU relative threshold or the raised one).
     dealii::TrilinosWrappers::PreconditionILU::AdditionalData
-    ilu_data(const LinearSolverParameters &params)
+    ilu_data(const LinearSolverParameters &params, const double rthresh)
     {
       return dealii::TrilinosWrappers::PreconditionILU::AdditionalData(
-        params.ilu_fill,
-        params.ilu_athresh,
-        params.ilu_rthresh,
-        params.ilu_overlap);
+        params.ilu_fill, params.ilu_athresh, rthresh, params.ilu_overlap);
     }
 
     /// Sparse LU of a (possibly older) Jacobian used as preconditioner.
@@ -534,7 +542,7 @@ namespace valvefsi
         data.velocity =
           amg_data(params, higher_order, false, params.amg_smoother);
         data.velocity_ilu      = params.block_velocity_ilu;
-        data.velocity_ilu_data = ilu_data(params);
+        data.velocity_ilu_data = ilu_data(params, ilu_shift());
         data.schur =
           amg_data(params, higher_order, true, params.schur_smoother);
         data.compact_schur       = params.compact_schur;
@@ -556,7 +564,7 @@ namespace valvefsi
     if (params.preconditioner == Preconditioner::ilu)
       {
         auto p = std::make_unique<dealii::TrilinosWrappers::PreconditionILU>();
-        p->initialize(A, ilu_data(params));
+        p->initialize(A, ilu_data(params, ilu_shift()));
         preconditioner = std::move(p);
       }
     else if (params.preconditioner == Preconditioner::amg || two_levels)
@@ -606,6 +614,12 @@ namespace valvefsi
     outcome.converged  = converged;
     if (rebuilt)
       outcome.note = " (new preconditioner)";
+    if (raised_shift > 0)
+      {
+        std::ostringstream note;
+        note << " (ILU relative threshold raised to " << raised_shift << ")";
+        outcome.note += note.str();
+      }
     return outcome;
   }
 
@@ -762,17 +776,44 @@ namespace valvefsi
                                           2 * params.rebuild_iterations),
                        low_rank);
     r.rebuilt = rebuild;
+    // (the iterations of the last attempt decide the next rebuild)
+    unsigned int last_attempt = r.iterations;
+    const auto   retry        = [&]() {
+      const unsigned int spent = r.iterations;
+      build(matrix_for_preconditioner());
+      r            = iterate(A, x, b, params.max_iterations, low_rank);
+      last_attempt = r.iterations;
+      r.iterations += spent;
+      r.rebuilt = true;
+    };
+    // A stale preconditioner may be the reason: rebuild and retry once.
     if (!r.converged && !rebuild)
+      retry();
+    // A fresh ILU that fails (a pivot near zero gives a useless or
+    // non-finite factorization: GMRES stagnates or stops at a NaN) is
+    // rebuilt with a larger diagonal factor, 1.02, 1.04, 1.08, which then
+    // stays for the rest of the run.
+    for (unsigned int raise = 0; !r.converged && uses_ilu() && raise < 3;
+         ++raise)
       {
-        // A stale preconditioner may be the reason: rebuild and retry once.
-        const unsigned int spent = r.iterations;
-        build(matrix_for_preconditioner());
-        r = iterate(A, x, b, params.max_iterations, low_rank);
-        r.iterations += spent;
-        r.rebuilt = true;
+        shift = ilu_shift() <= 1 ? 1.02 : 1 + 2 * (ilu_shift() - 1);
+        ++n_shift_increases;
+        retry();
+        r.raised_shift = ilu_shift();
       }
-    last_iterations = r.iterations;
+    last_iterations = last_attempt;
     last_failed     = !r.converged;
     return r;
+  }
+
+
+
+  bool
+  LinearSolver::uses_ilu() const
+  {
+    using Preconditioner = LinearSolverParameters::Preconditioner;
+    return params.preconditioner == Preconditioner::ilu ||
+           (params.preconditioner == Preconditioner::block &&
+            params.block_velocity_ilu);
   }
 } // namespace valvefsi

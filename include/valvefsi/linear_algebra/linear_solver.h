@@ -11,6 +11,7 @@
 #include <valvefsi/linear_algebra/newton_problem.h>
 #include <valvefsi/linear_algebra/two_level_preconditioner.h>
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <string>
@@ -121,6 +122,8 @@ namespace valvefsi
       unsigned int iterations = 0;
       bool         converged  = false;
       bool         rebuilt    = false;
+      /// the ILU's diagonal shift in effect, if this solve raised it
+      double raised_shift = 0;
 
       /// The outcome as a NewtonProblem reports it from solve_for_update()
       /// (a rebuilt preconditioner noted for the verbose output).
@@ -231,6 +234,18 @@ namespace valvefsi
     unsigned int n_setups   = 0; ///< preconditioner (or factorization) builds
     /// p-multigrid with a coarse GMRES: its iterations over all solves
     unsigned long long coarse_iterations = 0;
+    /// times a fresh ILU failed and was rebuilt with a larger shift
+    unsigned int n_shift_increases = 0;
+
+    /**
+     * The relative threshold (diagonal factor) of the ILU in use: ILU
+     * relative threshold, raised when a fresh factorization failed.
+     */
+    double
+    ilu_shift() const
+    {
+      return std::max(shift, params.ilu_rthresh);
+    }
 
   private:
     void
@@ -242,6 +257,11 @@ namespace valvefsi
             const dealii::TrilinosWrappers::MPI::Vector &b,
             const unsigned int                           max_iterations,
             const std::vector<LowRankTerm>              &low_rank);
+
+    /// Whether the preconditioner contains an ILU factorization (which a
+    /// diagonal shift can make stable).
+    bool
+    uses_ilu() const;
 
     /// The rebuild rule and the retry with a new preconditioner, for
     /// both forms of solve().
@@ -276,6 +296,8 @@ namespace valvefsi
     bool                                    valid            = false;
     unsigned int                            last_iterations  = 0;
     bool                                    last_failed      = false;
+    /// the raised ILU shift (0: ILU relative threshold as given)
+    double shift              = 0;
     double relative_tolerance = 1e-4; ///< of the current solve
   };
 } // namespace valvefsi
