@@ -132,14 +132,19 @@ def main():
                    [[g[0], len(g) - 2, " → ".join(g[1:-1]), g[-1]] for g in growth])
     md += ("\nWhat the table says: on the coarsest level every solver reaches the direct "
            "solve's flow rate and wall displacement. From refinement 1 on, the monolithic "
-           "AMG, ILU(1) and the block preconditioner on ILU(1) stagnate at the GMRES limit "
-           "of 1,000 iterations inside the first step: the thin wall (0.15 cm, one cell "
-           "across) is stiff, E = 1e7 against the fluid's rho/dt = 1e3, and nearly "
-           "incompressible (nu = 0.45), and one level of fill does not capture its "
-           "coupling. ILU(3) does, at every level, and is several times faster than the "
-           "direct solve, so the scene uses it. Its GMRES iterations still grow about 2x "
-           "per refinement; a wall block of its own (elasticity AMG with the rigid-body "
-           "modes) is the next step for larger meshes.\n")
+           "AMG stagnates at the GMRES limit of 1,000 iterations inside the first step: "
+           "the thin wall (0.15 cm, one cell across) is stiff, E = 1e7 against the "
+           "fluid's rho/dt = 1e3, and nearly incompressible (nu = 0.45). An unshifted "
+           "ILU(1), alone or in the block preconditioner, meets pivots near zero there: "
+           "GMRES stagnates with its first factorization, and the solver rebuilds it with "
+           "the diagonal scaled by 1.02 (their iteration counts include those failed "
+           "solves). ILU(3) does not break down in these steps, but did later in the "
+           "cycle (artery-cycle.md). ILU(1) shifted from the start, the scene's setting, "
+           "needs more GMRES iterations than ILU(3) but a fraction of its setup and "
+           "memory, and is the faster one per step from refinement 1 on. The iterations "
+           "of every ILU still grow faster than 1.5x per refinement; a wall block of its "
+           "own (elasticity AMG with the rigid-body modes) is the next step for larger "
+           "meshes.\n")
     bc.write_doc("artery.md", md)
 
 
