@@ -147,8 +147,8 @@ namespace valvefsi
                       "Maximum iterations or meets a NaN), it is rebuilt "
                       "with the factor raised to 1.02, 1.04, 1.08 (up to "
                       "three times), and the raised factor stays for the "
-                      "rest of the run (run.json: fluid ILU shift "
-                      "increases).");
+                      "rest of the run (the fluid counts these in run.json: "
+                      "fluid ILU shift increases).");
     prm.declare_entry("AMG smoother",
                       "ILU",
                       Selection("ILU|Gauss-Seidel|symmetric Gauss-Seidel|"
