@@ -23,8 +23,19 @@ function(valvefsi_test)
     set(T_NP 1)
   endif()
   add_test(NAME ${T_NAME} COMMAND ${T_COMMAND})
+  # Each test gets its own Open MPI session directory: with the shared
+  # default (/tmp/ompi.<host>.<uid>) a process that finishes removes the
+  # directory while a concurrently starting one creates its job folder in
+  # it, and the second dies in orte_init ("mkdir ... No such file").
+  get_property(count GLOBAL PROPERTY VALVEFSI_TEST_COUNT)
+  if("${count}" STREQUAL "")
+    set(count 0)
+  endif()
+  math(EXPR count "${count} + 1")
+  set_property(GLOBAL PROPERTY VALVEFSI_TEST_COUNT ${count})
   set_tests_properties(${T_NAME} PROPERTIES
-    LABELS ${T_LABEL} PROCESSORS ${T_NP} ENVIRONMENT "${MPI_ENV}")
+    LABELS ${T_LABEL} PROCESSORS ${T_NP} ENVIRONMENT
+    "${MPI_ENV};OMPI_MCA_orte_tmpdir_base=${CMAKE_BINARY_DIR}/ompi/${count}")
 endfunction()
 
 # Unit tests: one executable per .cc, linked against the library.

@@ -137,18 +137,20 @@ namespace valvefsi
                       "0",
                       Double(0),
                       "Value added to the diagonal before factorization.");
-    prm.declare_entry("ILU relative threshold",
-                      "1",
-                      Double(1),
-                      "Factor applied to the diagonal before factorization "
-                      "(a value slightly above 1, e.g. 1.02, keeps the "
-                      "pivots of an indefinite system away from zero). When "
-                      "a freshly built ILU fails (GMRES stagnates at "
-                      "Maximum iterations or meets a NaN), it is rebuilt "
-                      "with the factor raised to 1.02, 1.04, 1.08 (up to "
-                      "three times), and the raised factor stays for the "
-                      "rest of the run (the fluid counts these in run.json: "
-                      "fluid ILU shift increases).");
+    prm.declare_entry(
+      "ILU relative threshold",
+      "1",
+      Double(1),
+      "Factor applied to the diagonal before factorization "
+      "(a value slightly above 1, e.g. 1.02, keeps the "
+      "pivots of an indefinite system away from zero). When "
+      "a freshly built ILU fails (GMRES stagnates at "
+      "Maximum iterations or meets a NaN), it is rebuilt "
+      "with the excess of the factor over 1 doubled (a factor "
+      "of 1 becomes 1.02; 1.02 becomes 1.04, then 1.08; at "
+      "most three times), and the raised factor stays for "
+      "the rest of the run (the fluid counts these in run.json: "
+      "fluid ILU shift increases).");
     prm.declare_entry("AMG smoother",
                       "ILU",
                       Selection("ILU|Gauss-Seidel|symmetric Gauss-Seidel|"
@@ -791,8 +793,8 @@ namespace valvefsi
       retry();
     // A fresh ILU that fails (a pivot near zero gives a useless or
     // non-finite factorization: GMRES stagnates or stops at a NaN) is
-    // rebuilt with a larger diagonal factor, 1.02, 1.04, 1.08, which then
-    // stays for the rest of the run.
+    // rebuilt with the excess of its diagonal factor over 1 doubled
+    // (1 -> 1.02 -> 1.04 -> 1.08), which then stays for the rest of the run.
     for (unsigned int raise = 0; !r.converged && uses_ilu() && raise < 3;
          ++raise)
       {
