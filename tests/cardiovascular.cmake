@@ -67,6 +67,13 @@ valvefsi_test(NAME mpi/womersley-np2 LABEL quick NP 2 COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/compare_runs.py --exe ${EXE}
   --mpiexec ${VALVEFSI_MPIEXEC} --prm ${PRM}/womersley.prm
   --output-dir ${OUT}/womersley-np2 --b-np 2 --all 1e-6 --floor 1e-3)
+# run.json's private peak memory (VmHWM less the shared libraries' pages)
+# against the largest RssAnon sampled from outside the process, to 10 % +
+# 5 MB, and at least 50 MB below the whole peak.
+valvefsi_test(NAME womersley/private-memory LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/private_memory.py --exe ${EXE}
+  --prm ${PRM}/womersley.prm --output-dir ${OUT}/womersley-private-memory
+  --set "Geometry/Global refinement=1" --set "Time/End time=0.1")
 # Convergence under refinement in space and time (h and dt halved).
 valvefsi_test(NAME womersley/convergence LABEL long NP 2 COMMAND
   ${Python3_EXECUTABLE} ${TOOLS}/womersley.py --exe ${EXE}

@@ -215,17 +215,27 @@ namespace valvefsi
 
     const double wall =
       dealii::Utilities::MPI::max(wall_timer.wall_time(), comm);
-    // Peak resident memory (VmHWM) of this process, in MB.
-    double peak = 0;
+    // Peak resident memory (VmHWM) of this process, in MB, and the part of
+    // it that is the process's own: less the pages of mapped files (the
+    // shared libraries' code, about 160 MB with Debian's deal.II, shared by
+    // all ranks of a node) and of shared memory, as resident at the end
+    // (they only grow during a run, so this is a lower bound of the private
+    // memory at the peak, exact if no library page is first touched later).
+    double peak = 0, shared = 0;
     {
       std::ifstream status("/proc/self/status");
       std::string   line;
       while (std::getline(status, line))
         if (line.rfind("VmHWM:", 0) == 0)
           peak = std::stod(line.substr(6)) / 1024.0;
+        else if (line.rfind("RssFile:", 0) == 0 ||
+                 line.rfind("RssShmem:", 0) == 0)
+          shared += std::stod(line.substr(line.find(':') + 1)) / 1024.0;
     }
     const double peak_max = dealii::Utilities::MPI::max(peak, comm);
     const double peak_sum = dealii::Utilities::MPI::sum(peak, comm);
+    const double private_sum =
+      dealii::Utilities::MPI::sum(std::max(0.0, peak - shared), comm);
     if (!is_root)
       return;
 
@@ -248,6 +258,7 @@ namespace valvefsi
     run.add("wall_time", wall);
     run.add("peak_memory_MB_per_rank_max", peak_max);
     run.add("peak_memory_MB_total", peak_sum);
+    run.add("peak_private_memory_MB_total", private_sum);
     run.add("wall_time_per_phase", phases);
     run.add("counters", counters);
     run.add("final_functionals", final_values);
