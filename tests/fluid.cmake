@@ -65,6 +65,27 @@ valvefsi_test(NAME dfg/2d-1 LABEL quick COMMAND
   --check "dp(dp):0.11752016697:0.01"
   --expect-file fluid.pvd --expect-file fluid_00000.pvtu
   --expect-file fluid_00000.0.vtu --expect-file run.json)
+# Target 2 of the 3D speed work on the steady DFG 2D-1 at refinement 3
+# (84k DoFs): the p-multigrid with the coarse GMRES and Chebyshev 8 needs at
+# most 30 GMRES iterations per Newton step (23.7 measured; the default
+# Chebyshev 3 needs 45.5 and fails this bound), and gives the DFG reference
+# values (Schaefer and Turek 1996) as the scene's solver does. At
+# refinement 4 the same solver needs 108.8 (its coarse GMRES stops at 10
+# iterations; doc/benchmarks/iterations-dfg.md): a bound for these meshes,
+# not a scalable solver yet.
+valvefsi_test(NAME dfg/2d-1-p-multigrid-iterations LABEL quick COMMAND
+  ${Python3_EXECUTABLE} ${TOOLS}/scene_test.py --exe ${EXE}
+  --prm ${PRM}/dfg-2d-1.prm --output-dir ${OUT}/dfg-2d-1-p-multigrid
+  --set "Geometry/Global refinement=3" --set Output/Format=none
+  --set "Fluid/Jacobian operator=matrix-free"
+  --set "Fluid/Preconditioner matrix=Jacobian"
+  --set "Fluid/Linear solver/Preconditioner=p-multigrid"
+  --set "Fluid/Linear solver/Coarse GMRES iterations=10"
+  --set "Fluid/Linear solver/Chebyshev degree=8"
+  --check "c_D(cylinder):5.57953523384:0.001"
+  --check "c_L(cylinder):0.010618948146:0.01"
+  --check "dp(dp):0.11752016697:0.005"
+  --max-gmres-per-newton 30)
 # Local refinement whose edge crosses the cylinder (hanging nodes next to
 # the force boundary): the reaction force must still be consistent.
 valvefsi_test(NAME dfg/2d-1-hanging-nodes LABEL quick COMMAND

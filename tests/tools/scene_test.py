@@ -239,6 +239,15 @@ def check_constant(rows, spec):
     return ok
 
 
+def check_gmres_per_newton(run, bound):
+    """Whether run.json's GMRES iterations per Newton step (on average) are
+    at most bound; prints PASS/FAIL."""
+    per = run["linear_iterations"] / max(1, run["nonlinear_iterations"])
+    print("%s %.1f GMRES iterations per Newton step, at most %.1f"
+          % ("PASS" if per <= bound else "FAIL", per, bound))
+    return per <= bound
+
+
 def scene_arguments(doc, prm=True):
     """The options every scene-running test tool takes (without --prm for
     a tool that runs two scenes)."""
@@ -270,6 +279,9 @@ def main():
                    help="a component that must have no DoFs in run.json")
     p.add_argument("--expect-message", action="append", default=[],
                    help="a text the run.json message must contain")
+    p.add_argument("--max-gmres-per-newton", type=float, default=None,
+                   help="fail if the run needs more GMRES iterations per "
+                   "Newton step on average")
     p.add_argument("--expect-run", action="append", default=[],
                    help="KEY<=X, KEY>=X or KEY==X on a number of run.json "
                         "(KEY dotted for nested objects, e.g. "
@@ -309,6 +321,8 @@ def main():
         print("%s run.json %s = %s, required %s %s"
               % ("PASS" if good else "FAIL", m.group(1), value, m.group(2),
                  m.group(3)))
+    if a.max_gmres_per_newton is not None:
+        ok = check_gmres_per_newton(run, a.max_gmres_per_newton) and ok
     for name in a.expect_no_dofs:
         n = run.get("dofs", {}).get(name, 0)
         ok = ok and n == 0

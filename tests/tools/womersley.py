@@ -28,7 +28,8 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_test import run_scene, read_csv, scene_arguments  # noqa: E402
+from scene_test import (check_gmres_per_newton, read_csv, run_scene,  # noqa: E402
+                        scene_arguments)
 
 
 def bessel(n, z, terms=80):
@@ -173,11 +174,7 @@ def main():
                      n_jac, a.max_jacobians))
             good = good and 0 <= n_jac <= a.max_jacobians
         if a.max_gmres_per_newton is not None:
-            per = run["linear_iterations"] / max(1, run["nonlinear_iterations"])
-            print("%s %.1f GMRES iterations per Newton step, at most %.1f"
-                  % ("PASS" if per <= a.max_gmres_per_newton else "FAIL", per,
-                     a.max_gmres_per_newton))
-            good = good and per <= a.max_gmres_per_newton
+            good = check_gmres_per_newton(run, a.max_gmres_per_newton) and good
         print("%s refinement %s: DoFs %d, steps %d, wall %.1f s, "
               "relative error Q %.3e, centreline velocity %.3e (tolerance %.2e)"
               % ("PASS" if good else "FAIL", level, run["dofs"]["total"],
