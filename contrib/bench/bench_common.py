@@ -15,6 +15,11 @@ MPIEXEC = os.environ.get("VALVEFSI_MPIEXEC", "mpirun")
 WORK = os.environ.get("VALVEFSI_BENCH_DIR", os.path.join(ROOT, "output", "bench"))
 
 
+def option(name, default):
+    """The integer after command-line option NAME, or DEFAULT."""
+    return int(sys.argv[sys.argv.index(name) + 1]) if name in sys.argv else default
+
+
 def run(prm, sets, outdir, np_=1, allow_diverged=False, timeout=None):
     """One run; returns (run.json dict, list of csv rows). With
     allow_diverged, a run that stops as 'diverged' (run.json written) is

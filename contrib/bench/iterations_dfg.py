@@ -31,8 +31,7 @@ SOLVERS = [
 
 
 def main():
-    repeats = int(sys.argv[sys.argv.index("--repeats") + 1]) if "--repeats" in sys.argv else 3
-    finest = int(sys.argv[sys.argv.index("--finest") + 1]) if "--finest" in sys.argv else 4
+    repeats, finest = bc.option("--repeats", 3), bc.option("--finest", 4)
     t0 = time.time()
     rows, per_newton = [], {}
     for ref in range(1, finest + 1):
@@ -51,7 +50,7 @@ def main():
             coarse = ("%.1f" % (coarse / max(1, info["linear_iterations"]))
                       if coarse is not None else "")
             rows.append([name, ref, dofs, n, "%.1f" % g, growth, coarse,
-                         "%.2f" % sorted(walls)[len(walls) // 2],
+                         "%.2f" % info["wall_time"],
                          "%.2f-%.2f" % (min(walls), max(walls)),
                          "%.2f" % (1024.0 * info["peak_memory_MB_total"] / dofs),
                          "%.2f" % (1024.0 * info["peak_private_memory_MB_total"] / dofs)]

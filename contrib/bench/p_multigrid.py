@@ -45,12 +45,8 @@ PHASES = [("preconditioner setup [s]", "fluid preconditioner setup"),
           ("GMRES [s]", "fluid linear solve")]
 
 
-def option(name, default):
-    return int(sys.argv[sys.argv.index(name) + 1]) if name in sys.argv else default
-
-
 def main():
-    steps, ref = option("--steps", 20), option("--refinement", 2)
+    steps, ref = bc.option("--steps", 20), bc.option("--refinement", 2)
     t0 = time.time()
     w, state = exact_periodic_state()
     base = ["Geometry/Global refinement=%d" % ref, "Time/Time step=%g" % DT,

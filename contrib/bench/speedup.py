@@ -8,7 +8,6 @@ of their private part. Writes doc/benchmarks/speedup.md. Options:
 --steps N (default 80, one period), --repeats R (default 3),
 --refinement K (default 2)."""
 import os
-import statistics
 import sys
 import time
 
@@ -29,12 +28,9 @@ PHASES = [("residual [s]", "fluid: assemble residual"),
           ("GMRES [s]", "fluid linear solve")]
 
 
-def option(name, default):
-    return int(sys.argv[sys.argv.index(name) + 1]) if name in sys.argv else default
-
-
 def main():
-    steps, repeats, ref = option("--steps", 80), option("--repeats", 3), option("--refinement", 2)
+    steps, repeats = bc.option("--steps", 80), bc.option("--repeats", 3)
+    ref = bc.option("--refinement", 2)
     t0 = time.time()
     w, state = exact_periodic_state()
     base = ["Geometry/Global refinement=%d" % ref, "Time/Time step=%g" % DT,
@@ -52,8 +48,7 @@ def main():
     for np_ in (1, 2):
         for k, (name, _) in enumerate(SOLVERS):
             results = sorted(runs[(k, np_)], key=lambda x: x[0])
-            wall, info, csv_rows = results[len(results) // 2]
-            medians[(k, np_)] = statistics.median(x[0] for x in results)
+            medians[(k, np_)], info, csv_rows = results[len(results) // 2]
             eq, ew = w.errors(csv_rows)
             n = max(1, info["nonlinear_iterations"])
             dofs = info["dofs"]["total"]

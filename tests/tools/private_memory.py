@@ -6,14 +6,16 @@ lasts. The two must agree to --tolerance (relative) plus --slack MB, and
 the private peak must lie below the whole peak (peak_memory_MB_total) by
 at least --min-shared MB (the shared libraries' pages that it leaves out).
 
-Usage: private_memory.py --exe EXE --prm PRM --output-dir DIR [--set S ...]
+Usage: private_memory.py --exe EXE --prm PRM --output-dir DIR [--set S ...] (serial)
 """
-import argparse
 import json
 import os
 import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from scene_test import scene_arguments, scene_command  # noqa: E402
 
 
 def rss_anon_kb(pid):
@@ -28,19 +30,15 @@ def rss_anon_kb(pid):
 
 
 def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("--exe", required=True)
-    p.add_argument("--prm", required=True)
-    p.add_argument("--output-dir", required=True)
-    p.add_argument("--set", action="append", default=[])
+    p = scene_arguments(__doc__)
     p.add_argument("--tolerance", type=float, default=0.1)
     p.add_argument("--slack", type=float, default=5.0)
     p.add_argument("--min-shared", type=float, default=50.0)
     a = p.parse_args()
-    cmd = [a.exe, "--output-dir", a.output_dir]
-    for s in a.set + ["Scene/Verbosity=quiet", "Output/Format=none"]:
-        cmd += ["--set", s]
-    cmd.append(a.prm)
+    if a.np != 1:
+        raise SystemExit("private_memory.py samples one process: --np must be 1")
+    cmd = scene_command(a.exe, a.prm, a.set + ["Scene/Verbosity=quiet", "Output/Format=none"],
+                        a.output_dir)
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL)
     sampled = 0
     while proc.poll() is None:

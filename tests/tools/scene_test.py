@@ -35,9 +35,8 @@ import subprocess
 import sys
 
 
-def run_scene(exe, prm, sets, outdir, np_=1, mpiexec="mpirun", extra=()):
-    if os.path.isdir(outdir):
-        shutil.rmtree(outdir)
+def scene_command(exe, prm, sets, outdir, np_=1, mpiexec="mpirun", extra=()):
+    """The command line of a run (mpiexec only for np_ > 1)."""
     cmd = []
     if np_ > 1:
         cmd = [mpiexec, "-np", str(np_)]
@@ -46,6 +45,13 @@ def run_scene(exe, prm, sets, outdir, np_=1, mpiexec="mpirun", extra=()):
         cmd += ["--set", s]
     cmd += list(extra)
     cmd.append(prm)
+    return cmd
+
+
+def run_scene(exe, prm, sets, outdir, np_=1, mpiexec="mpirun", extra=()):
+    if os.path.isdir(outdir):
+        shutil.rmtree(outdir)
+    cmd = scene_command(exe, prm, sets, outdir, np_, mpiexec, extra)
     print("$ " + " ".join(("'%s'" % c) if " " in c else c for c in cmd), flush=True)
     proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                           universal_newlines=True)
